@@ -1,0 +1,84 @@
+// JobParams: everything a job needs, as resolved from preset, job file and command line.
+// The world and the evolution come from their modules; the experiment, output and guard
+// sections are defined here.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/core/world_params.hpp"
+#include "evo/evo_params.hpp"
+
+namespace benthic {
+
+// [experiment]: which runs the job expands into (conditions x seeds).
+struct ExperimentParams {
+  std::string name = "experiment";
+  std::vector<std::string> conditions{"survival", "nm0", "nm1", "nm2"};
+  int runs_per_condition = 10;
+  std::int64_t first_seed = 1;  // run seeds are first_seed, first_seed + 1, ...
+
+  template <class V> void visit(V& v) {
+    v(ParamInfo{"name", "a label for the experiment, stored in every file"}, name);
+    v(ParamInfo{"conditions", "conditions to run: survival, nm0, nm1, nm2 (SPEC 7)"}, conditions);
+    v(ParamInfo{"runs_per_condition", "independent runs (seeds) per condition", "", 1, 1e5},
+      runs_per_condition);
+    v(ParamInfo{"first_seed", "seed of each condition's first run; the others follow", "", 0, 9e18},
+      first_seed);
+  }
+};
+
+// [output]: what is stored beside the results.
+struct OutputParams {
+  int trajectory_every = 50;   // the best genome of every K-th generation (and the last) is replayed
+  int frame_interval = 30;     // steps between two recorded frames of a trajectory
+  int checkpoints_kept = 3;    // checkpoints kept per run
+
+  template <class V> void visit(V& v) {
+    v(ParamInfo{"trajectory_every",
+                "record the best genome's trajectory every K generations and at the last (0: never)",
+                "generations", 0, 1e7},
+      trajectory_every);
+    v(ParamInfo{"frame_interval", "steps between two frames of a trajectory", "steps", 1, 1e7},
+      frame_interval);
+    v(ParamInfo{"checkpoints_kept", "checkpoints kept per run (the newest)", "", 1, 1000},
+      checkpoints_kept);
+  }
+};
+
+// [guards]: budgets of one evaluation; an evaluation over budget is recorded as failed.
+struct GuardParams {
+  int max_steps = 0;             // 0: the steps implied by world.duration / world.dt
+  double wall_seconds = 600.0;   // wall-clock budget of one evaluation
+
+  template <class V> void visit(V& v) {
+    v(ParamInfo{"max_steps", "step budget of one evaluation (0: duration / dt)", "steps", 0, 2e9},
+      max_steps);
+    v(ParamInfo{"wall_seconds", "wall-clock budget of one evaluation", "s", 0.001, 1e7},
+      wall_seconds);
+  }
+};
+
+struct JobParams {
+  Preset preset = Preset::paper;
+  WorldParams world;
+  EvoParams evo;
+  ExperimentParams experiment;
+  OutputParams output;
+  GuardParams guards;
+
+  // The preset key is handled by the job-file reader (it selects the defaults), not visited.
+  template <class V> void visit(V& v) {
+    world.visit(v);
+    evo.visit(v);
+    v.section("experiment", experiment);
+    v.section("output", output);
+    v.section("guards", guards);
+  }
+  std::vector<std::string> validate() const;
+};
+
+JobParams job_params(Preset preset);
+
+}  // namespace benthic

@@ -1,0 +1,8 @@
+# Google Benchmark targets. Run: make bench (see README, "Benchmarks").
+find_package(benchmark REQUIRED)
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(src ${bench_sources})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE jobs benchmark::benchmark benchmark::benchmark_main)
+endforeach()
