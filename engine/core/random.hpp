@@ -13,7 +13,7 @@ namespace benthic {
 // Every use of randomness in the program names its purpose here, so that two uses can never
 // share a stream by accident. Values are part of the stored-results contract: never renumber.
 enum class Purpose : std::uint64_t {
-  cell = 1,                // a cell's draws during an evaluation: (world seed, genome hash, cell id)
+  cell = 1,  // a cell's draws during an evaluation: (world seed, genome hash, cell id)
   initial_population = 2,  // a run's generation-0 genomes: (run seed, genome index)
   breeding = 3,            // one child's selection, crossover and mutation: (run seed, gen, child)
   test = 99,               // reserved for tests
@@ -35,14 +35,14 @@ constexpr std::uint64_t hash_combine(std::uint64_t h, std::uint64_t v) {
 }
 
 class RandomStream {
-public:
+ public:
   RandomStream() = default;
   RandomStream(std::uint64_t seed, Purpose purpose, std::uint64_t id0 = 0, std::uint64_t id1 = 0,
                std::uint64_t id2 = 0)
       : key_(hash_combine(
-            hash_combine(hash_combine(hash_combine(mix64(seed), static_cast<std::uint64_t>(purpose)),
-                                      id0),
-                         id1),
+            hash_combine(
+                hash_combine(hash_combine(mix64(seed), static_cast<std::uint64_t>(purpose)), id0),
+                id1),
             id2)) {}
 
   // The next raw 64-bit output (SplitMix64 over a keyed counter).
@@ -77,7 +77,7 @@ public:
   }
   friend bool operator==(const RandomStream&, const RandomStream&) = default;
 
-private:
+ private:
   std::uint64_t key_ = 0;
   std::uint64_t counter_ = 0;
 };

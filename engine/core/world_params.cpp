@@ -36,17 +36,19 @@ std::vector<std::string> WorldParams::validate() const {
     if (descriptors.snapshot_times[i] <= descriptors.snapshot_times[i - 1])
       errors.push_back("descriptors.snapshot_times must be strictly increasing");
   if (world.seed_position.y() >= 0)
-    errors.push_back("world.seed_position must be in the ground (y < 0): the seed starts in the mud");
+    errors.push_back(
+        "world.seed_position must be in the ground (y < 0): the seed starts in the mud");
   if (energy.growing_rate < energy.quiescent_rate)
     errors.push_back("energy.growing_rate must be at least energy.quiescent_rate");
   if (growth.dn_axis_sign != -1.0 && growth.dn_axis_sign != 1.0)
     errors.push_back("growth.dn_axis_sign must be -1 or 1");
-  if (duration_steps_overflow())
-    errors.push_back("world.duration / world.dt exceeds 2^31 steps");
+  if (duration_steps_overflow()) errors.push_back("world.duration / world.dt exceeds 2^31 steps");
   return errors;
 }
 
-bool WorldParams::duration_steps_overflow() const { return world.duration / world.dt > 2.1e9; }
+bool WorldParams::duration_steps_overflow() const {
+  return world.duration / world.dt > 2.1e9;
+}
 
 int WorldParams::max_steps() const {
   return static_cast<int>(std::ceil(world.duration / world.dt)) + 2;

@@ -18,32 +18,36 @@ namespace benthic {
 
 // [world]: time, stop conditions, the seed cell (SPEC §1, §2.1).
 struct TimeParams {
-  double dt = 1.0 / 150.0;          // time step
-  double duration = 500.0;          // the run stops when the clock exceeds it
-  int max_cells = 1000;             // the run stops as soon as there are more cells
-  std::int64_t seed = 1000;         // world.seed: nutrient layout and every evaluation's streams
-  Vec3 seed_position{0, -80, 0};    // where the seed cell starts
-  double seed_light = 0.5;          // the seed's initial light level
-  double seed_nutrient = 0.15;      // the seed's initial nutrient level
-  double base_radius = 40.0;        // R_b: a cell's base radius
+  double dt = 1.0 / 150.0;        // time step
+  double duration = 500.0;        // the run stops when the clock exceeds it
+  int max_cells = 1000;           // the run stops as soon as there are more cells
+  std::int64_t seed = 1000;       // world.seed: nutrient layout and every evaluation's streams
+  Vec3 seed_position{0, -80, 0};  // where the seed cell starts
+  double seed_light = 0.5;        // the seed's initial light level
+  double seed_nutrient = 0.15;    // the seed's initial nutrient level
+  double base_radius = 40.0;      // R_b: a cell's base radius
 
-  template <class V> void visit(V& v) {
+  template <class V>
+  void visit(V& v) {
     v(ParamInfo{"dt", "time step (SPEC 1)", "time", 1e-6, 1.0}, dt);
     v(ParamInfo{"duration", "the run stops when the clock exceeds it (SPEC 1)", "time", 0, 1e7},
       duration);
     v(ParamInfo{"max_cells", "the run stops as soon as there are more cells (SPEC 1)", "cells", 1,
                 1e7},
       max_cells);
-    v(ParamInfo{"seed", "world seed: nutrient layout and every evaluation's random streams (SPEC 2.2, 8)",
+    v(ParamInfo{"seed",
+                "world seed: nutrient layout and every evaluation's random streams (SPEC 2.2, 8)",
                 "", 0, 9.2e18},
       seed);
-    v(ParamInfo{"seed_position", "initial centre of the seed cell (SPEC 2.1)", "length", -1e6, 1e6, 3},
+    v(ParamInfo{"seed_position", "initial centre of the seed cell (SPEC 2.1)", "length", -1e6, 1e6,
+                3},
       seed_position);
     v(ParamInfo{"seed_light", "initial light level of the seed (SPEC 2.1)", "energy", 0, 1e6},
       seed_light);
     v(ParamInfo{"seed_nutrient", "initial nutrient level of the seed (SPEC 2.1)", "energy", 0, 1e6},
       seed_nutrient);
-    v(ParamInfo{"base_radius", "R_b, a cell's base radius (SPEC 3)", "length", 1, 1e4}, base_radius);
+    v(ParamInfo{"base_radius", "R_b, a cell's base radius (SPEC 3)", "length", 1, 1e4},
+      base_radius);
   }
 };
 
@@ -63,7 +67,8 @@ struct NutrientParams {
   double field_top = -100.0;         // sources have y in [top - depth, top)
   double field_depth = 1000.0;
 
-  template <class V> void visit(V& v) {
+  template <class V>
+  void visit(V& v) {
     v(ParamInfo{"sources", "number of nutrient sources N_s, source 0 at the seed included", "", 1,
                 1e6},
       sources);
@@ -72,7 +77,8 @@ struct NutrientParams {
       quantity);
     v(ParamInfo{"depth_coefficient", "C_n: content = Q_n (1 + C_n depth^P_n)", "", -1e3, 1e3},
       depth_coefficient);
-    v(ParamInfo{"depth_exponent", "P_n: content = Q_n (1 + C_n depth^P_n)", "", 0, 10}, depth_exponent);
+    v(ParamInfo{"depth_exponent", "P_n: content = Q_n (1 + C_n depth^P_n)", "", 0, 10},
+      depth_exponent);
     v(ParamInfo{"depth_offset", "the depth of a source is |y + depth_offset| (2016: 100)", "length",
                 -1e5, 1e5},
       depth_offset);
@@ -97,12 +103,13 @@ struct NutrientParams {
 
 // [light]: light from above, with shadows (SPEC §2.3).
 struct LightParams {
-  double intensity = 1.0;     // sun intensity
-  double lit_above = 50.0;    // only cells whose centre is above this are lit or cast shadows
-  double full_height = 400.0; // intensity at height y: intensity * min(1, y / full_height)
-  double column = 40.0;       // width of the shadow grid's square columns
+  double intensity = 1.0;      // sun intensity
+  double lit_above = 50.0;     // only cells whose centre is above this are lit or cast shadows
+  double full_height = 400.0;  // intensity at height y: intensity * min(1, y / full_height)
+  double column = 40.0;        // width of the shadow grid's square columns
 
-  template <class V> void visit(V& v) {
+  template <class V>
+  void visit(V& v) {
     v(ParamInfo{"intensity", "sun intensity", "energy/time", 0, 1e6}, intensity);
     v(ParamInfo{"lit_above", "only cells with their centre above this height are lit or shade",
                 "length", -1e6, 1e6},
@@ -123,20 +130,22 @@ inline constexpr EnumNames<ThresholdSees, 2> enum_names(ThresholdSees) {
 
 // [environment]: forces of the sea and ground (SPEC §2.4).
 struct EnvironmentParams {
-  double buoyancy = 10.0;               // upward force per unit mass on cells with y > 0
-  double viscosity = 0.0005;            // eta of the Stokes drag -6 pi eta R_d v (cells with y >= 0)
-  double angular_damping = 50.0;        // torque -c * omega on every cell
-  double ground_threshold = 0.0002;     // F_th = ground_threshold * pi * R_d^2
+  double buoyancy = 10.0;            // upward force per unit mass on cells with y > 0
+  double viscosity = 0.0005;         // eta of the Stokes drag -6 pi eta R_d v (cells with y >= 0)
+  double angular_damping = 50.0;     // torque -c * omega on every cell
+  double ground_threshold = 0.0002;  // F_th = ground_threshold * pi * R_d^2
   ThresholdSees threshold_sees = ThresholdSees::total;
-  bool delay_external_forces = false;   // 2016: buoyancy and drag of step t applied at t + 1
+  bool delay_external_forces = false;  // 2016: buoyancy and drag of step t applied at t + 1
 
-  template <class V> void visit(V& v) {
+  template <class V>
+  void visit(V& v) {
     v(ParamInfo{"buoyancy", "upward force per unit mass on cells with y > 0", "force/mass", 0, 1e6},
       buoyancy);
-    v(ParamInfo{"viscosity", "eta of the water's Stokes drag -6 pi eta R_d v", "", 0, 1e3}, viscosity);
+    v(ParamInfo{"viscosity", "eta of the water's Stokes drag -6 pi eta R_d v", "", 0, 1e3},
+      viscosity);
     v(ParamInfo{"angular_damping", "torque -c omega on every cell", "", 0, 1e6}, angular_damping);
-    v(ParamInfo{"ground_threshold", "F_th = ground_threshold * pi * R_d^2: the mud's yield force", "",
-                0, 1e3},
+    v(ParamInfo{"ground_threshold", "F_th = ground_threshold * pi * R_d^2: the mud's yield force",
+                "", 0, 1e3},
       ground_threshold);
     v(ParamInfo{"threshold_sees",
                 "the force the ground threshold acts on: total (paper) or external (2016)"},
@@ -159,21 +168,23 @@ struct MechanicsParams {
   double membrane_stiffness = 3.0;   // F_a = stiffness (A - A_r)
   double radius_damping = 5.0;       // C
   RadiusDamping radius_damping_mode = RadiusDamping::damping;
-  double max_radius_factor = 2.0;    // R_d in [R_r, factor * R_r]
-  double mass_per_volume = 0.04;     // m = mass_per_volume * v
-  double inertia_factor = 0.4;       // moment of inertia = factor * m * R_r^2
-  double collision_factor = 1.0;     // |F| = factor * A_c (P_a + P_b) (2016: 0.5)
-  double collision_damping = 0.0;    // C_col, on the relative normal velocity
+  double max_radius_factor = 2.0;         // R_d in [R_r, factor * R_r]
+  double mass_per_volume = 0.04;          // m = mass_per_volume * v
+  double inertia_factor = 0.4;            // moment of inertia = factor * m * R_r^2
+  double collision_factor = 1.0;          // |F| = factor * A_c (P_a + P_b) (2016: 0.5)
+  double collision_damping = 0.0;         // C_col, on the relative normal velocity
   double contact_tolerance = 0.99999999;  // a contact needs d < tol * (sum of membrane distances)
-  double min_volume_fraction = 0.1;  // V >= fraction * V_r
-  double min_area_fraction = 0.1;    // A >= fraction * A_r
+  double min_volume_fraction = 0.1;       // V >= fraction * V_r
+  double min_area_fraction = 0.1;         // A >= fraction * A_r
 
-  template <class V> void visit(V& v) {
+  template <class V>
+  void visit(V& v) {
     v(ParamInfo{"incompressibility", "I: volume force F_v = I (V_r - V)", "", 0, 1e3},
       incompressibility);
     v(ParamInfo{"membrane_stiffness", "area force F_a = stiffness (A - A_r)", "", 0, 1e3},
       membrane_stiffness);
-    v(ParamInfo{"radius_damping", "C, the damping of the dynamic radius", "", 0, 1e6}, radius_damping);
+    v(ParamInfo{"radius_damping", "C, the damping of the dynamic radius", "", 0, 1e6},
+      radius_damping);
     v(ParamInfo{"radius_damping_mode",
                 "damping (paper: toward last step's radius) or spring-to-base (2016: toward 40)"},
       radius_damping_mode);
@@ -181,7 +192,8 @@ struct MechanicsParams {
       max_radius_factor);
     v(ParamInfo{"mass_per_volume", "mass = mass_per_volume * relative volume", "mass", 1e-9, 1e6},
       mass_per_volume);
-    v(ParamInfo{"inertia_factor", "moment of inertia = factor m R_r^2", "", 1e-6, 10}, inertia_factor);
+    v(ParamInfo{"inertia_factor", "moment of inertia = factor m R_r^2", "", 1e-6, 10},
+      inertia_factor);
     v(ParamInfo{"collision_factor", "collision force = factor A_c (P_a + P_b) (2016: 0.5)", "", 0,
                 1e3},
       collision_factor);
@@ -206,17 +218,19 @@ struct AdhesionParams {
   double min_anchor_depth = 8.0;  // anchors never go deeper than this from the centre
   double real_threshold = 0.1;    // a contact with alpha above it is a "real" adhesion (SPEC 4)
 
-  template <class V> void visit(V& v) {
+  template <class V>
+  void visit(V& v) {
     v(ParamInfo{"bond_strength", "stiffness k = A_adh alpha bond_strength", "", 0, 1e3},
       bond_strength);
-    v(ParamInfo{"damping_ratio", "damping c = ratio 2 sqrt((m_a + m_b) k)", "", 0, 1e3}, damping_ratio);
+    v(ParamInfo{"damping_ratio", "damping c = ratio 2 sqrt((m_a + m_b) k)", "", 0, 1e3},
+      damping_ratio);
     v(ParamInfo{"max_bond_length", "bond elongation beyond which anchors slide", "length", 0, 1e4},
       max_bond_length);
     v(ParamInfo{"bond_reach", "anchors move inward when the plane hit - reach < depth", "length", 0,
                 1e4},
       bond_reach);
-    v(ParamInfo{"min_anchor_depth", "smallest distance of an anchor from its cell's centre", "length",
-                0, 1e4},
+    v(ParamInfo{"min_anchor_depth", "smallest distance of an anchor from its cell's centre",
+                "length", 0, 1e4},
       min_anchor_depth);
     v(ParamInfo{"real_threshold", "adhesion coefficient above which a contact is a real adhesion",
                 "", 0, 1},
@@ -232,14 +246,16 @@ struct EnergyParams {
   double viscosity = 1.0;         // mu of Darcy's law
   double light_length = 40.0;     // L of the light absorption (the base radius)
 
-  template <class V> void visit(V& v) {
+  template <class V>
+  void visit(V& v) {
     v(ParamInfo{"quiescent_rate", "each energy spent per time unit by a quiescent cell",
                 "energy/time", 0, 1e3},
       quiescent_rate);
-    v(ParamInfo{"growing_rate", "each energy spent per time unit by a growing cell", "energy/time", 0,
-                1e3},
+    v(ParamInfo{"growing_rate", "each energy spent per time unit by a growing cell", "energy/time",
+                0, 1e3},
       growing_rate);
-    v(ParamInfo{"permeability", "k of Darcy's law Q = -dt k A dp / max(1, mu max(1, L))", "", 0, 1e3},
+    v(ParamInfo{"permeability", "k of Darcy's law Q = -dt k A dp / max(1, mu max(1, L))", "", 0,
+                1e3},
       permeability);
     v(ParamInfo{"viscosity", "mu of Darcy's law", "", 1e-9, 1e6}, viscosity);
     v(ParamInfo{"light_length", "L of light absorption (the base radius)", "length", 0, 1e6},
@@ -254,28 +270,31 @@ struct GrowthParams {
   double division_volume = 2.0;  // a growing cell divides when its relative volume reaches it
   double offset_factor = 1.1;    // s = factor * min(max_offset, distance to the nearest plane)
   double max_offset = 40.0;
-  double mother_shift = 0.1;     // the mother moves by -shift * s along the axis
-  double dn_axis_sign = -1.0;    // sign applied to the nutrient gradient for the division axis
+  double mother_shift = 0.1;          // the mother moves by -shift * s along the axis
+  double dn_axis_sign = -1.0;         // sign applied to the nutrient gradient for the division axis
   double parallel_tolerance = 1e-11;  // gradients with |g_i . g_0| >= 1 - tol are parallel
 
-  template <class V> void visit(V& v) {
+  template <class V>
+  void visit(V& v) {
     v(ParamInfo{"rate_mean", "mean relative volume gained per time unit while growing", "1/time", 0,
                 1e3},
       rate_mean);
     v(ParamInfo{"rate_sd", "standard deviation of the growth rate", "1/time", 0, 1e3}, rate_sd);
     v(ParamInfo{"division_volume", "relative volume at which a growing cell divides", "", 1, 100},
       division_volume);
-    v(ParamInfo{"offset_factor", "daughter offset s = factor min(max_offset, distance to plane)", "",
-                0, 100},
+    v(ParamInfo{"offset_factor", "daughter offset s = factor min(max_offset, distance to plane)",
+                "", 0, 100},
       offset_factor);
-    v(ParamInfo{"max_offset", "upper bound of the distance in the daughter offset", "length", 0, 1e4},
+    v(ParamInfo{"max_offset", "upper bound of the distance in the daughter offset", "length", 0,
+                1e4},
       max_offset);
     v(ParamInfo{"mother_shift", "the mother moves by -shift s along the division axis", "", 0, 10},
       mother_shift);
-    v(ParamInfo{"dn_axis_sign", "sign applied to the nutrient gradient for the d_n axis", "", -1, 1},
+    v(ParamInfo{"dn_axis_sign", "sign applied to the nutrient gradient for the d_n axis", "", -1,
+                1},
       dn_axis_sign);
-    v(ParamInfo{"parallel_tolerance", "gradients are parallel when |g_i . g_0| >= 1 - tolerance", "",
-                0, 1},
+    v(ParamInfo{"parallel_tolerance", "gradients are parallel when |g_i . g_0| >= 1 - tolerance",
+                "", 0, 1},
       parallel_tolerance);
   }
 };
@@ -290,11 +309,12 @@ inline constexpr EnumNames<MorphogenSources, 2> enum_names(MorphogenSources) {
 struct MorphogenParams {
   std::vector<double> spreading{20000.0, 20000.0, 10000.0};  // s_m, one per morphogen
   MorphogenSources sources = MorphogenSources::exact;
-  double bin_size = 80.0;      // cube size of the binned sources
-  int refresh_interval = 5;    // a cell re-senses its morphogens every this many steps
-  double gradient_step = 40.0; // half step of the central differences
+  double bin_size = 80.0;       // cube size of the binned sources
+  int refresh_interval = 5;     // a cell re-senses its morphogens every this many steps
+  double gradient_step = 40.0;  // half step of the central differences
 
-  template <class V> void visit(V& v) {
+  template <class V>
+  void visit(V& v) {
     v(ParamInfo{"spreading", "s_m of each of the 3 morphogens: I = sum E / (d^2 / s_m + 1)",
                 "length^2", 1e-9, 1e12, 3},
       spreading);
@@ -317,12 +337,13 @@ inline constexpr EnumNames<AffinityRule, 2> enum_names(AffinityRule) {
 
 // [grn]: the artificial gene regulatory network (SPEC §5.3, §6).
 struct GrnParams {
-  bool bias_input = false;   // a tenth input with constant concentration 1 (2016)
+  bool bias_input = false;  // a tenth input with constant concentration 1 (2016)
   AffinityRule affinity = AffinityRule::paper;
-  int precision = 32;        // tags are integers in [0, precision]
+  int precision = 32;  // tags are integers in [0, precision]
   double initial_concentration = 0.5;
 
-  template <class V> void visit(V& v) {
+  template <class V>
+  void visit(V& v) {
     v(ParamInfo{"bias_input", "add a constant input of concentration 1 (2016: 10 inputs)"},
       bias_input);
     v(ParamInfo{"affinity",
@@ -345,18 +366,20 @@ struct DescriptorParams {
   std::vector<double> snapshot_times{10.0, 20.0, 50.0, 75.0, 100.0};
   double depth_floor = -1500.0;  // cells below are ignored by depth measurements
   ImageRule image = ImageRule::pca;
-  int image_size = 20;           // pixels per side
-  double image_width = 540.0;    // world units covered by the image
+  int image_size = 20;         // pixels per side
+  double image_width = 540.0;  // world units covered by the image
 
-  template <class V> void visit(V& v) {
+  template <class V>
+  void visit(V& v) {
     v(ParamInfo{"snapshot_times", "times of the 5 Nm1 / Nm2 snapshots", "time", 0, 1e7, 5},
       snapshot_times);
-    v(ParamInfo{"depth_floor", "cells below this height are ignored by depth measurements", "length",
-                -1e7, 0},
+    v(ParamInfo{"depth_floor", "cells below this height are ignored by depth measurements",
+                "length", -1e7, 0},
       depth_floor);
     v(ParamInfo{"image", "Nm2 projection: pca (paper) or original-2016"}, image);
     v(ParamInfo{"image_size", "Nm2 image pixels per side", "pixels", 1, 200}, image_size);
-    v(ParamInfo{"image_width", "world units covered by an Nm2 image", "length", 1, 1e5}, image_width);
+    v(ParamInfo{"image_width", "world units covered by an Nm2 image", "length", 1, 1e5},
+      image_width);
   }
 };
 
@@ -373,7 +396,8 @@ struct WorldParams {
   GrnParams grn;
   DescriptorParams descriptors;
 
-  template <class V> void visit(V& v) {
+  template <class V>
+  void visit(V& v) {
     v.section("world", world);
     v.section("nutrient", nutrient);
     v.section("light", light);

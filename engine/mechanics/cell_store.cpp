@@ -1,0 +1,73 @@
+#include "engine/mechanics/cell_store.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "engine/core/compact.hpp"
+
+namespace benthic {
+
+double sphere_volume(double r) {
+  return 4.0 / 3.0 * std::numbers::pi * r * r * r;
+}
+double sphere_area(double r) {
+  return 4.0 * std::numbers::pi * r * r;
+}
+
+std::size_t CellStore::add(CellId cell_id, const Vec3& at, double relative_vol,
+                           const WorldParams& params) {
+  const double rest = params.world.base_radius * std::cbrt(relative_vol);
+  id.push_back(cell_id);
+  position.push_back(at);
+  velocity.push_back(Vec3::Zero());
+  angular_velocity.push_back(Vec3::Zero());
+  orientation.push_back(Quat::Identity());
+  relative_volume.push_back(relative_vol);
+  rest_radius.push_back(rest);
+  radius.push_back(rest);
+  previous_radius.push_back(rest);
+  mass.push_back(params.mechanics.mass_per_volume * relative_vol);
+  pressure.push_back(0.0);
+  volume.push_back(sphere_volume(rest));
+  area.push_back(sphere_area(rest));
+  free_area.push_back(sphere_area(rest));
+  force.push_back(Vec3::Zero());
+  torque.push_back(Vec3::Zero());
+  queued_force.push_back(Vec3::Zero());
+  solid.push_back(0);
+  applied_force.push_back(Vec3::Zero());
+  return size() - 1;
+}
+
+void CellStore::set_relative_volume(std::size_t i, double v, const WorldParams& params) {
+  relative_volume[i] = v;
+  rest_radius[i] = params.world.base_radius * std::cbrt(v);
+  mass[i] = params.mechanics.mass_per_volume * v;
+  radius[i] =
+      std::clamp(radius[i], rest_radius[i], params.mechanics.max_radius_factor * rest_radius[i]);
+}
+
+void CellStore::compact(const std::vector<std::uint8_t>& keep) {
+  benthic::compact(id, keep);
+  benthic::compact(position, keep);
+  benthic::compact(velocity, keep);
+  benthic::compact(angular_velocity, keep);
+  benthic::compact(orientation, keep);
+  benthic::compact(relative_volume, keep);
+  benthic::compact(rest_radius, keep);
+  benthic::compact(radius, keep);
+  benthic::compact(previous_radius, keep);
+  benthic::compact(mass, keep);
+  benthic::compact(pressure, keep);
+  benthic::compact(volume, keep);
+  benthic::compact(area, keep);
+  benthic::compact(free_area, keep);
+  benthic::compact(force, keep);
+  benthic::compact(torque, keep);
+  benthic::compact(queued_force, keep);
+  benthic::compact(solid, keep);
+  benthic::compact(applied_force, keep);
+}
+
+}  // namespace benthic

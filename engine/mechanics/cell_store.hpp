@@ -1,0 +1,51 @@
+// The mechanical state of every cell, as structure-of-arrays in creation order (SPEC.md §3).
+// The biology of the cells (energies, GRN, life cycle) lives beside it in the world layer and
+// is compacted with the same keep mask.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "engine/core/ids.hpp"
+#include "engine/core/vec.hpp"
+#include "engine/core/world_params.hpp"
+
+namespace benthic {
+
+struct CellStore {
+  std::vector<CellId> id;
+  std::vector<Vec3> position;
+  std::vector<Vec3> velocity;
+  std::vector<Vec3> angular_velocity;
+  std::vector<Quat> orientation;        // local frame -> world
+  std::vector<double> relative_volume;  // v: 1, up to 2 while growing
+  std::vector<double> rest_radius;      // R_r = R_b v^(1/3)
+  std::vector<double> radius;           // R_d, the dynamic radius
+  std::vector<double> previous_radius;  // R_d of the previous step (radius damping)
+  std::vector<double> mass;             // 0.04 v
+  std::vector<double> pressure;         // p = F_v / A, of the last physics step
+  std::vector<double> volume;           // V with the contact caps removed
+  std::vector<double> area;             // A (lags V by one contact update)
+  std::vector<double> free_area;        // A minus the contact disks, >= 0 (light absorption)
+  std::vector<Vec3> force;
+  std::vector<Vec3> torque;
+  std::vector<Vec3> queued_force;   // external forces of this step, applied next (2016)
+  std::vector<std::uint8_t> solid;  // a solid cell accepts no new adhesion (SPEC 5.4)
+  // A constant external force (scripted scenes and tests; always zero in the paper's world).
+  std::vector<Vec3> applied_force;
+
+  std::size_t size() const { return position.size(); }
+
+  // Appends a cell at rest with identity orientation and R_d = R_r; returns its index.
+  std::size_t add(CellId cell_id, const Vec3& at, double relative_vol, const WorldParams& params);
+  // Sets the relative volume, and with it R_r and the mass (R_d is clamped to the new range).
+  void set_relative_volume(std::size_t i, double v, const WorldParams& params);
+  // Removes the cells whose keep flag is 0, keeping the others in order.
+  void compact(const std::vector<std::uint8_t>& keep);
+};
+
+// Rest volume and rest area of a cell of rest radius r.
+double sphere_volume(double r);
+double sphere_area(double r);
+
+}  // namespace benthic

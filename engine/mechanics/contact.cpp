@@ -1,0 +1,32 @@
+#include "engine/mechanics/contact.hpp"
+
+namespace benthic {
+
+void ContactAdjacency::rebuild(const std::vector<Contact>& contacts, std::size_t cell_count) {
+  offset.assign(cell_count + 1, 0);
+  for (const Contact& c : contacts) ++offset[c.a + 1], ++offset[c.b + 1];
+  for (std::size_t i = 0; i < cell_count; ++i) offset[i + 1] += offset[i];
+  contact.resize(offset[cell_count]);
+  std::vector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
+  for (std::uint32_t k = 0; k < contacts.size(); ++k) {
+    contact[fill[contacts[k].a]++] = k;
+    contact[fill[contacts[k].b]++] = k;
+  }
+}
+
+void remap_contacts(std::vector<Contact>& contacts, const std::vector<std::uint8_t>& keep_cell) {
+  std::vector<std::uint32_t> new_index(keep_cell.size());
+  std::uint32_t next = 0;
+  for (std::size_t i = 0; i < keep_cell.size(); ++i) new_index[i] = keep_cell[i] ? next++ : 0;
+  std::size_t out = 0;
+  for (const Contact& c : contacts) {
+    if (!keep_cell[c.a] || !keep_cell[c.b]) continue;
+    Contact kept = c;
+    kept.a = new_index[c.a];
+    kept.b = new_index[c.b];
+    contacts[out++] = kept;
+  }
+  contacts.resize(out);
+}
+
+}  // namespace benthic

@@ -1,0 +1,52 @@
+#include "engine/mechanics/physics.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "engine/mechanics/contact_forces.hpp"
+#include "engine/mechanics/environment_forces.hpp"
+#include "engine/mechanics/integrator.hpp"
+#include "engine/mechanics/numerical_error.hpp"
+#include "engine/mechanics/volume.hpp"
+
+namespace benthic {
+
+void Physics::step(const WorldParams& params, CellStore& cells, std::vector<Contact>& contacts) {
+  const bool delayed = params.environment.delay_external_forces;
+  const bool threshold_on_total = params.environment.threshold_sees == ThresholdSees::total;
+
+  // 6a: V and A from the planes of the previous contact update; forces reset.
+  compute_volumes(cells, contacts, params, /*with_area=*/true);
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    cells.force[i] = cells.applied_force[i];
+    if (delayed) cells.force[i] += cells.queued_force[i];
+    cells.torque[i].setZero();
+  }
+  // 6b: the water's forces; the 2016 ground rule sees only these external forces.
+  apply_water_forces(cells, params);
+  if (!threshold_on_total) apply_ground_threshold(cells, params);
+  // 6c: every contact.
+  apply_contact_forces(cells, contacts, params);
+  // 6d: V with the new planes (A is not recomputed), pressure, radius, integration.
+  compute_volumes(cells, contacts, params, /*with_area=*/false);
+  update_pressures_and_radii(cells, params);
+  compute_free_areas(cells, contacts);
+  apply_angular_damping(cells, params);
+  if (threshold_on_total) apply_ground_threshold(cells, params);
+  integrate(cells, params);
+  check_finite(cells);
+  // 6e: new contacts.
+  search_.find_new_contacts(cells, contacts, params);
+}
+
+void check_finite(const CellStore& cells) {
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (!cells.position[i].allFinite() || !cells.velocity[i].allFinite() ||
+        !cells.angular_velocity[i].allFinite() || !std::isfinite(cells.radius[i]) ||
+        !std::isfinite(cells.pressure[i]))
+      throw NumericalError("non-finite state of cell " + std::to_string(index_of(cells.id[i])) +
+                           " (index " + std::to_string(i) + ")");
+  }
+}
+
+}  // namespace benthic
