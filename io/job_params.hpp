@@ -19,7 +19,8 @@ struct ExperimentParams {
   int runs_per_condition = 10;
   std::int64_t first_seed = 1;  // run seeds are first_seed, first_seed + 1, ...
 
-  template <class V> void visit(V& v) {
+  template <class V>
+  void visit(V& v) {
     v(ParamInfo{"name", "a label for the experiment, stored in every file"}, name);
     v(ParamInfo{"conditions", "conditions to run: survival, nm0, nm1, nm2 (SPEC 7)"}, conditions);
     v(ParamInfo{"runs_per_condition", "independent runs (seeds) per condition", "", 1, 1e5},
@@ -31,15 +32,18 @@ struct ExperimentParams {
 
 // [output]: what is stored beside the results.
 struct OutputParams {
-  int trajectory_every = 50;   // the best genome of every K-th generation (and the last) is replayed
-  int frame_interval = 30;     // steps between two recorded frames of a trajectory
-  int checkpoints_kept = 3;    // checkpoints kept per run
+  int trajectory_every = 50;  // the best genome of every K-th generation (and the last) is replayed
+  int frame_interval = 30;    // steps between two recorded frames of a trajectory
+  int checkpoints_kept = 3;   // checkpoints kept per run
 
-  template <class V> void visit(V& v) {
-    v(ParamInfo{"trajectory_every",
-                "record the best genome's trajectory every K generations and at the last (0: never)",
-                "generations", 0, 1e7},
-      trajectory_every);
+  template <class V>
+  void visit(V& v) {
+    v(
+        ParamInfo{
+            "trajectory_every",
+            "record the best genome's trajectory every K generations and at the last (0: never)",
+            "generations", 0, 1e7},
+        trajectory_every);
     v(ParamInfo{"frame_interval", "steps between two frames of a trajectory", "steps", 1, 1e7},
       frame_interval);
     v(ParamInfo{"checkpoints_kept", "checkpoints kept per run (the newest)", "", 1, 1000},
@@ -49,10 +53,11 @@ struct OutputParams {
 
 // [guards]: budgets of one evaluation; an evaluation over budget is recorded as failed.
 struct GuardParams {
-  int max_steps = 0;             // 0: the steps implied by world.duration / world.dt
-  double wall_seconds = 600.0;   // wall-clock budget of one evaluation
+  int max_steps = 0;            // 0: the steps implied by world.duration / world.dt
+  double wall_seconds = 600.0;  // wall-clock budget of one evaluation
 
-  template <class V> void visit(V& v) {
+  template <class V>
+  void visit(V& v) {
     v(ParamInfo{"max_steps", "step budget of one evaluation (0: duration / dt)", "steps", 0, 2e9},
       max_steps);
     v(ParamInfo{"wall_seconds", "wall-clock budget of one evaluation", "s", 0.001, 1e7},
@@ -69,7 +74,8 @@ struct JobParams {
   GuardParams guards;
 
   // The preset key is handled by the job-file reader (it selects the defaults), not visited.
-  template <class V> void visit(V& v) {
+  template <class V>
+  void visit(V& v) {
     world.visit(v);
     evo.visit(v);
     v.section("experiment", experiment);

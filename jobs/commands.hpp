@@ -1,0 +1,45 @@
+// The subcommands of `benthic`. Each lives in its own jobs/command_<name>.cpp and registers itself
+// on the application with add_<name>_command: its options, its --help text, and the callback that
+// runs it. A callback reports failure by throwing; cli.cpp turns the exception into one message
+// and a non-zero exit.
+//
+// Adding a subcommand: declare its add_<name>_command below and list it in `commands` in cli.cpp.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace benthic {
+
+// Where a subcommand prints: the process's console, or string streams in tests.
+struct Console {
+  std::ostream& out;
+  std::ostream& err;
+};
+
+using AddCommand = void (*)(CLI::App& app, const Console& console);
+
+void add_validate_command(CLI::App& app, const Console& console);
+void add_job_command(CLI::App& app, const Console& console);
+void add_reference_command(CLI::App& app, const Console& console);
+
+// The job a subcommand works on: the JOB.toml positional and its repeatable --set overrides.
+struct JobArguments {
+  std::string path;
+  std::vector<std::string> overrides;
+};
+void add_job_arguments(CLI::App& command, JobArguments& arguments);
+
+// Exit statuses: 0 success, 1 the command failed (an invalid job, ...), 2 a usage error.
+inline constexpr int exit_failure = 1;
+inline constexpr int exit_usage = 2;
+
+// The whole command line on args (args[0] is the program's name); returns the exit status.
+int run_commands(const std::vector<std::string>& args, const Console& console);
+
+}  // namespace benthic
