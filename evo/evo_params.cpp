@@ -27,8 +27,9 @@ std::vector<std::string> EvoParams::validate() const {
   const auto& e = evolution;
   const double w = e.delete_weight + e.add_weight + e.modify_weight;
   if (std::abs(w - 1.0) > 1e-9)
-    errors.push_back("evolution.delete_weight + add_weight + modify_weight must sum to 1 (they sum to " +
-                     std::to_string(w) + ")");
+    errors.push_back(
+        "evolution.delete_weight + add_weight + modify_weight must sum to 1 (they sum to " +
+        std::to_string(w) + ")");
   if (e.coefficient_min > e.coefficient_max)
     errors.push_back("evolution.coefficient_min must not exceed evolution.coefficient_max");
   if (e.initial_regulatory > e.regulatory_cap)

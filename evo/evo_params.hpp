@@ -35,14 +35,14 @@ inline constexpr EnumNames<ModifyRule, 2> enum_names(ModifyRule) {
 // [evolution]
 struct EvolutionParams {
   int population = 200;
-  int generations = 300;          // evaluated populations: generations 0 .. generations - 1
+  int generations = 300;  // evaluated populations: generations 0 .. generations - 1
   int tournament = 3;
   double crossover_rate = 0.3;
   double mutation_rate = 0.75;
   EliteRule elites = EliteRule::best;
   int regulatory_cap = 50;
   CapScope cap_scope = CapScope::everywhere;
-  int initial_regulatory = 0;     // regulatory proteins of a generation-0 genome
+  int initial_regulatory = 0;  // regulatory proteins of a generation-0 genome
   AlignmentRule alignment = AlignmentRule::paper;
   double alignment_threshold = 0.15;  // sigma_a
   double unaligned_keep = 1.0;        // probability of keeping an unpaired protein
@@ -51,10 +51,11 @@ struct EvolutionParams {
   double add_weight = 0.15;
   double modify_weight = 0.70;
   ModifyRule modify = ModifyRule::one_parameter;
-  double coefficient_min = 0.5;       // beta and delta are drawn in [min, max]
+  double coefficient_min = 0.5;  // beta and delta are drawn in [min, max]
   double coefficient_max = 2.0;
 
-  template <class V> void visit(V& v) {
+  template <class V>
+  void visit(V& v) {
     v(ParamInfo{"population", "genomes per generation", "", 2, 1e6}, population);
     v(ParamInfo{"generations", "evaluated populations, generation 0 included", "", 1, 1e7},
       generations);
@@ -76,13 +77,16 @@ struct EvolutionParams {
       alignment);
     v(ParamInfo{"alignment_threshold", "proteins align when their distance is below it", "", 0, 10},
       alignment_threshold);
-    v(ParamInfo{"unaligned_keep", "probability of keeping an unpaired regulatory protein", "", 0, 1},
+    v(ParamInfo{"unaligned_keep", "probability of keeping an unpaired regulatory protein", "", 0,
+                1},
       unaligned_keep);
-    v(ParamInfo{"max_aligned_pairs", "at most this many pairs (original-2016 alignment)", "", 0, 1e6},
+    v(ParamInfo{"max_aligned_pairs", "at most this many pairs (original-2016 alignment)", "", 0,
+                1e6},
       max_aligned_pairs);
     v(ParamInfo{"delete_weight", "weight of the delete-a-regulatory-protein mutation", "", 0, 1},
       delete_weight);
-    v(ParamInfo{"add_weight", "weight of the add-a-regulatory-protein mutation", "", 0, 1}, add_weight);
+    v(ParamInfo{"add_weight", "weight of the add-a-regulatory-protein mutation", "", 0, 1},
+      add_weight);
     v(ParamInfo{"modify_weight", "weight of the modify mutation", "", 0, 1}, modify_weight);
     v(ParamInfo{"modify", "one-parameter (paper) or per-protein (2016)"}, modify);
     v(ParamInfo{"coefficient_min", "beta and delta are drawn in [min, max]", "", 0, 100},
@@ -100,7 +104,8 @@ struct NoveltyParams {
   double nm1_threshold = 1.0;
   double nm2_threshold = 3.0;
 
-  template <class V> void visit(V& v) {
+  template <class V>
+  void visit(V& v) {
     v(ParamInfo{"k", "novelty = mean distance to the k nearest neighbours", "", 1, 1e6}, k);
     v(ParamInfo{"self_neighbour", "an individual counts as its own neighbour (2016)"},
       self_neighbour);
@@ -114,7 +119,8 @@ struct EvoParams {
   EvolutionParams evolution;
   NoveltyParams novelty;
 
-  template <class V> void visit(V& v) {
+  template <class V>
+  void visit(V& v) {
     v.section("evolution", evolution);
     v.section("novelty", novelty);
   }

@@ -240,11 +240,11 @@ struct AdhesionParams {
 
 // [energy]: spending and Darcy transfer (SPEC §4).
 struct EnergyParams {
-  double quiescent_rate = 0.012;  // spent per time unit, each energy, quiescent or deciding
-  double growing_rate = 0.0144;   // spent per time unit, each energy, while growing (2016: 0.015)
-  double permeability = 0.04;     // k of Darcy's law
-  double viscosity = 1.0;         // mu of Darcy's law
-  double light_length = 40.0;     // L of the light absorption (the base radius)
+  double quiescent_rate = 0.012;    // spent per time unit, each energy, quiescent or deciding
+  double growing_rate = 0.0144;     // spent per time unit, each energy, while growing (2016: 0.015)
+  double permeability = 0.04;       // k of Darcy's law
+  double viscosity = 1.0;           // mu of Darcy's law
+  double absorption_length = 40.0;  // L of light and nutrient absorption (the base radius)
 
   template <class V>
   void visit(V& v) {
@@ -258,8 +258,9 @@ struct EnergyParams {
                 1e3},
       permeability);
     v(ParamInfo{"viscosity", "mu of Darcy's law", "", 1e-9, 1e6}, viscosity);
-    v(ParamInfo{"light_length", "L of light absorption (the base radius)", "length", 0, 1e6},
-      light_length);
+    v(ParamInfo{"absorption_length", "L of light and nutrient absorption (the base radius)",
+                "length", 0, 1e6},
+      absorption_length);
   }
 };
 

@@ -1,6 +1,7 @@
 #include "engine/mechanics/contact_search.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "engine/mechanics/contact_forces.hpp"
 #include "engine/mechanics/contact_geometry.hpp"
@@ -19,31 +20,86 @@ double membrane_distance(std::size_t cell, const Vec3& u, const CellStore& cells
   return distance;
 }
 
+double ContactSearch::drift(const CellStore& cells, std::size_t i) const {
+  return (cells.position[i] - reference_position_[i]).norm() +
+         std::abs(cells.radius[i] - reference_radius_[i]);
+}
+
+void ContactSearch::rebuild_candidates(const CellStore& cells) {
+  ++rebuilds_;
+  const double max_radius = *std::max_element(cells.radius.begin(), cells.radius.end());
+  grid_.rebuild(cells.position, 2.0 * max_radius + kSkin);
+  candidates_.clear();
+  grid_.for_each_nearby_pair([&](std::uint32_t i, std::uint32_t j) {
+    const double reach = cells.radius[i] + cells.radius[j] + kSkin;
+    if ((cells.position[j] - cells.position[i]).squaredNorm() < reach * reach)
+      candidates_.emplace_back(i, j);
+  });
+  reference_id_.assign(cells.id.begin(), cells.id.end());
+  reference_position_.assign(cells.position.begin(), cells.position.end());
+  reference_radius_.assign(cells.radius.begin(), cells.radius.end());
+}
+
+void ContactSearch::add_candidates_of_new_cells(const CellStore& cells) {
+  const std::size_t old_count = reference_id_.size();
+  for (std::uint32_t k = static_cast<std::uint32_t>(old_count); k < cells.size(); ++k) {
+    for (std::uint32_t j = 0; j < k; ++j) {
+      // An older cell may already have drifted since the build: widen the margin by its drift.
+      const double margin = j < old_count ? kSkin + drift(cells, j) : kSkin;
+      const double reach = cells.radius[j] + cells.radius[k] + margin;
+      if ((cells.position[k] - cells.position[j]).squaredNorm() < reach * reach)
+        candidates_.emplace_back(j, k);
+    }
+  }
+  // The new cells' references are now; the older cells keep theirs.
+  for (std::size_t k = old_count; k < cells.size(); ++k) {
+    reference_id_.push_back(cells.id[k]);
+    reference_position_.push_back(cells.position[k]);
+    reference_radius_.push_back(cells.radius[k]);
+  }
+}
+
 void ContactSearch::find_new_contacts(const CellStore& cells, std::vector<Contact>& contacts,
                                       const WorldParams& params) {
   const std::size_t n = cells.size();
-  if (n < 2) return;
-  const double max_radius = *std::max_element(cells.radius.begin(), cells.radius.end());
-  grid_.rebuild(cells.position, 2.0 * max_radius);
+  if (n < 2) {
+    reference_id_.clear();  // forces a rebuild once there are two cells
+    return;
+  }
+  const std::size_t old_count = reference_id_.size();
+  bool rebuild = old_count == 0 || n < old_count ||
+                 !std::equal(reference_id_.begin(), reference_id_.end(), cells.id.begin());
+  if (!rebuild) {
+    double worst = 0;
+    for (std::size_t i = 0; i < old_count; ++i) worst = std::max(worst, drift(cells, i));
+    rebuild = 2.0 * worst > kSkin;
+  }
+  if (rebuild)
+    rebuild_candidates(cells);
+  else if (n > old_count)
+    add_candidates_of_new_cells(cells);
+
   adjacency_.rebuild(contacts, n);
   const double tolerance = params.mechanics.contact_tolerance;
   found_.clear();
-  grid_.for_each_nearby_pair([&](std::uint32_t i, std::uint32_t j) {
+  for (const auto& [i, j] : candidates_) {
     const Vec3 delta = cells.position[j] - cells.position[i];
     const double reach = cells.radius[i] + cells.radius[j];
     const double d2 = delta.squaredNorm();
-    if (d2 >= reach * reach) return;
-    for (std::uint32_t p = adjacency_.begin(i); p < adjacency_.end(i); ++p) {
+    if (d2 >= reach * reach) continue;
+    bool known = false;
+    for (std::uint32_t p = adjacency_.begin(i); p < adjacency_.end(i) && !known; ++p) {
       const Contact& c = contacts[adjacency_.contact[p]];
-      if (c.a == j || c.b == j) return;  // already in contact
+      known = c.a == j || c.b == j;
     }
+    if (known) continue;
     const double d = std::sqrt(d2);
     const Vec3 u = d > kCoincidentDistance ? Vec3(delta / d) : Vec3::UnitY();
     const double membranes = membrane_distance(i, u, cells, contacts, adjacency_) +
                              membrane_distance(j, -u, cells, contacts, adjacency_);
     if (d < tolerance * membranes) found_.emplace_back(i, j);
-  });
-  // Creation order must not depend on the grid's traversal.
+  }
+  // Creation order must not depend on the order of the candidates.
   std::sort(found_.begin(), found_.end());
   for (const auto& [i, j] : found_) {
     Contact c;

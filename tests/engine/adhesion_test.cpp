@@ -47,7 +47,9 @@ TEST(Adhesion, BondLengthNeverExceedsItsMaximum) {
   auto s = pulled_pair(5.0, false);
   for (int i = 0; i < 3000 && !s.contacts.empty(); ++i) {
     s.step();
-    if (!s.contacts.empty()) ASSERT_LE(s.contacts[0].elongation, 5.0 + 1e-9);
+    if (!s.contacts.empty()) {
+      ASSERT_LE(s.contacts[0].elongation, 5.0 + 1e-9);
+    }
   }
 }
 

@@ -26,7 +26,9 @@ TEST(Collision, OverlappingEqualCellsInWaterSeparateTowardTheirRestDiameter) {
     ASSERT_GE(d, previous - 1e-12) << "at t = " << t;
     ASSERT_LE(d, 80.0) << "at t = " << t;
     previous = d;
-    if (t == 39) EXPECT_GT(d, 77.0);
+    if (t == 39) {
+      EXPECT_GT(d, 77.0);
+    }
   }
   EXPECT_GT(previous, 78.5);
   EXPECT_LT(s.cells.velocity[0].norm(), 0.01);

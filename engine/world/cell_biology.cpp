@@ -1,0 +1,51 @@
+#include "engine/world/cell_biology.hpp"
+
+#include "engine/core/compact.hpp"
+
+namespace benthic {
+
+void CellBiology::add(CellId parent_id, double light_level, double nutrient_level,
+                      RandomStream stream) {
+  parent.push_back(parent_id);
+  light.push_back(light_level);
+  nutrient.push_back(nutrient_level);
+  state.push_back(CellState::quiescent);
+  age.push_back(0.0);
+  choice.push_back(GrowthChoice::none);
+  axis_pending.push_back(0);
+  division_axis.push_back(Vec3::Zero());
+  morphogen_timer.push_back(0);
+  sensed_morphogen.push_back({0.0, 0.0, 0.0});
+  emission.push_back({0.0, 0.0, 0.0});
+  sensed_nutrient.push_back(0.0);
+  sensed_light.push_back(0.0);
+  random.push_back(stream);
+}
+
+void CellBiology::add_daughter(std::size_t mother, CellId mother_id, RandomStream stream) {
+  add(mother_id, light[mother], nutrient[mother], stream);
+  const std::size_t d = size() - 1;
+  sensed_morphogen[d] = sensed_morphogen[mother];
+  emission[d] = emission[mother];
+  sensed_nutrient[d] = sensed_nutrient[mother];
+  sensed_light[d] = sensed_light[mother];
+}
+
+void CellBiology::compact(const std::vector<std::uint8_t>& keep) {
+  benthic::compact(parent, keep);
+  benthic::compact(light, keep);
+  benthic::compact(nutrient, keep);
+  benthic::compact(state, keep);
+  benthic::compact(age, keep);
+  benthic::compact(choice, keep);
+  benthic::compact(axis_pending, keep);
+  benthic::compact(division_axis, keep);
+  benthic::compact(morphogen_timer, keep);
+  benthic::compact(sensed_morphogen, keep);
+  benthic::compact(emission, keep);
+  benthic::compact(sensed_nutrient, keep);
+  benthic::compact(sensed_light, keep);
+  benthic::compact(random, keep);
+}
+
+}  // namespace benthic

@@ -1,0 +1,45 @@
+// The biology of every cell (SPEC.md §4, §5), structure-of-arrays parallel to the mechanical
+// CellStore and in the same creation order: energies, life-cycle state, sensed values,
+// morphogen emission, and the cell's own random stream.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "engine/core/ids.hpp"
+#include "engine/core/random.hpp"
+#include "engine/core/vec.hpp"
+#include "engine/world/morphogens.hpp"
+
+namespace benthic {
+
+enum class CellState : std::uint8_t { quiescent, growing };
+
+// Which output started a growth, and so chooses the division axis (SPEC 5.2).
+enum class GrowthChoice : std::int8_t { none = -1, d0 = 0, d1 = 1, d2 = 2, dn = 3 };
+
+struct CellBiology {
+  std::vector<CellId> parent;    // kNoCell for the seed
+  std::vector<double> light;     // light level
+  std::vector<double> nutrient;  // nutrient level
+  std::vector<CellState> state;
+  std::vector<double> age;
+  std::vector<GrowthChoice> choice;        // the output that won when growth started
+  std::vector<std::uint8_t> axis_pending;  // growth started last step: axis computed this step
+  std::vector<Vec3> division_axis;         // world coordinates; zero means random at division
+  std::vector<int> morphogen_timer;        // steps until the next refresh; 0 = due now
+  std::vector<MorphogenLevels> sensed_morphogen;  // c_0, c_1, c_2
+  std::vector<MorphogenLevels> emission;          // m_i of the last behaviour phase
+  std::vector<double> sensed_nutrient;            // c_n
+  std::vector<double> sensed_light;               // c_l
+  std::vector<RandomStream> random;               // keyed by (world seed, genome hash, cell id)
+
+  std::size_t size() const { return light.size(); }
+  void add(CellId parent_id, double light_level, double nutrient_level, RandomStream stream);
+  // Appends a daughter of cell `mother` (SPEC 5.2): copies of the emission, sensed values and
+  // energies (already halved by the caller), age 0, quiescent, morphogen timer due.
+  void add_daughter(std::size_t mother, CellId mother_id, RandomStream stream);
+  void compact(const std::vector<std::uint8_t>& keep);
+};
+
+}  // namespace benthic

@@ -1,0 +1,29 @@
+// Energy (SPEC.md §4): absorption of light and nutrient, Darcy exchange between adhering cells.
+#pragma once
+
+#include <vector>
+
+#include "engine/core/world_params.hpp"
+#include "engine/mechanics/cell_store.hpp"
+#include "engine/mechanics/contact.hpp"
+#include "engine/world/cell_biology.hpp"
+#include "engine/world/nutrient_sources.hpp"
+
+namespace benthic {
+
+// Darcy's law as SPEC §4 writes it, Q = -dt k A dp / max(1, mu max(1, L)): the amount the
+// receiver gains in one step, for dp = receiver's level - giver's level (each clipped at 0).
+double darcy_transfer(const EnergyParams& params, double dt, double area, double dp, double length);
+
+// Cell by cell in creation order: light while sensed > level, then nutrient from each source in
+// order whose available nutrient at the cell's centre exceeds its level (drained at once).
+void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiology& bio,
+                   std::vector<NutrientSource>& sources);
+
+// Over contacts with alpha above the real-adhesion threshold, in contact order: first nutrient,
+// then light, levels updated at once. What one cell gives, the other receives: the sum of the two
+// levels is conserved (to the rounding of the two additions).
+void exchange_energy(const WorldParams& params, const std::vector<Contact>& contacts,
+                     CellBiology& bio);
+
+}  // namespace benthic

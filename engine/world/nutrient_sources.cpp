@@ -1,0 +1,212 @@
+#include "engine/world/nutrient_sources.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+namespace benthic {
+namespace {
+
+// u = (lo + hi 2^32) / 2^64 - 0.5 from two consecutive outputs, lo first (SPEC §2.2). The sum is
+// rounded to double like libstdc++'s generate_canonical, and kept below 1 as it does, so that
+// u lies in [-0.5, 0.5).
+double centred_uniform(std::mt19937& generator) {
+  const double lo = static_cast<double>(generator());
+  const double hi = static_cast<double>(generator());
+  double canonical = (lo + hi * 0x1.0p32) * 0x1.0p-64;
+  if (canonical >= 1.0) canonical = std::nextafter(1.0, 0.0);
+  return canonical - 0.5;
+}
+
+double reach_power(double reach, int exponent) {
+  if (exponent == 1) return reach;
+  if (exponent == 2) return reach * reach;
+  throw std::invalid_argument("nutrient.reach_exponent must be 1 or 2, not " +
+                              std::to_string(exponent));
+}
+
+// A_s from the squared distance; the single formula behind every nutrient value, so that the
+// per-source and the summed paths agree to the bit.
+template <int kExponent>
+inline double offered(double distance_sq, double content, double ratio, double inverse_reach_power,
+                      double kappa) {
+  const double distance_power = kExponent == 1 ? std::sqrt(distance_sq) : distance_sq;
+  const double reach_term = distance_power * inverse_reach_power * ratio * kappa;
+  const double offer = content * (1.0 - reach_term) * ratio;
+  return offer > 0.0 ? offer : 0.0;  // max(0, offer), written so that it compiles to maxsd
+}
+
+inline double squared_distance(double ax, double ay, double az, const Vec3& b) {
+  const double dx = ax - b.x(), dy = ay - b.y(), dz = az - b.z();
+  return dx * dx + dy * dy + dz * dz;
+}
+
+// Consecutive cells sensed against one list of candidate sources.
+constexpr std::size_t kSenseGroup = 32;
+constexpr double kReachMargin = 1.001;
+
+double box_distance_sq(const Vec3& lo, const Vec3& hi, double x, double y, double z) {
+  const double gx = std::max({0.0, lo.x() - x, x - hi.x()});
+  const double gy = std::max({0.0, lo.y() - y, y - hi.y()});
+  const double gz = std::max({0.0, lo.z() - z, z - hi.z()});
+  return gx * gx + gy * gy + gz * gz;
+}
+
+// Differences of f at point +- step along x, y, z, normalised; zero when all are 0.
+template <class Field>
+Vec3 normalised_central_difference(const Vec3& point, double step, const Field& f) {
+  Vec3 g;
+  for (int axis = 0; axis < 3; ++axis) {
+    Vec3 ahead = point, behind = point;
+    ahead[axis] += step;
+    behind[axis] -= step;
+    g[axis] = f(ahead) - f(behind);
+  }
+  const double norm = g.norm();
+  return norm > 0.0 ? Vec3(g / norm) : Vec3::Zero();
+}
+
+bool offers_nothing(const NutrientSource& s) {
+  return !(s.content > 0.0 && s.initial > 0.0);
+}
+
+}  // namespace
+
+std::vector<NutrientSource> generate_nutrient_sources(const NutrientParams& params,
+                                                      std::int64_t seed,
+                                                      const Vec3& seed_position) {
+  std::vector<NutrientSource> sources;
+  if (params.sources < 1) return sources;
+  sources.reserve(static_cast<std::size_t>(params.sources));
+  sources.push_back({seed_position, params.quantity, params.quantity});
+
+  std::mt19937 generator(static_cast<std::uint32_t>(seed));
+  const double width = 2.0 * params.field_half_width;
+  const double centre_y = params.field_top - params.field_depth / 2.0;
+  for (int i = 1; i < params.sources; ++i) {
+    const double z = width * centred_uniform(generator);
+    const double y = params.field_depth * centred_uniform(generator) + centre_y;
+    const double x = width * centred_uniform(generator);
+    const double depth = std::abs(y + params.depth_offset);
+    const double content =
+        params.quantity * (1.0 + params.depth_coefficient * std::pow(depth, params.depth_exponent));
+    sources.push_back({Vec3{x, y, z}, content, content});
+  }
+  return sources;
+}
+
+std::vector<NutrientSource> generate_nutrient_sources(const WorldParams& params) {
+  return generate_nutrient_sources(params.nutrient, params.world.seed, params.world.seed_position);
+}
+
+double available_nutrient(const NutrientParams& params, const NutrientSource& source,
+                          const Vec3& point, double kappa) {
+  if (point.y() > params.sense_below || offers_nothing(source)) return 0.0;
+  const double inverse = 1.0 / reach_power(params.reach, params.reach_exponent);
+  const double ratio = source.content / source.initial;
+  const double d2 =
+      squared_distance(source.position.x(), source.position.y(), source.position.z(), point);
+  return params.reach_exponent == 1 ? offered<1>(d2, source.content, ratio, inverse, kappa)
+                                    : offered<2>(d2, source.content, ratio, inverse, kappa);
+}
+
+NutrientField::NutrientField(const NutrientParams& params)
+    : inverse_reach_power_(1.0 / reach_power(params.reach, params.reach_exponent)),
+      sense_below_(params.sense_below),
+      gradient_kappa_(params.gradient_kappa),
+      gradient_step_(params.gradient_step),
+      reach_exponent_(params.reach_exponent) {}
+
+void NutrientField::update(std::span<const NutrientSource> sources) {
+  const std::size_t n = sources.size();
+  x_.resize(n), y_.resize(n), z_.resize(n), content_.resize(n), ratio_.resize(n);
+  reach_sq_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const NutrientSource& s = sources[i];
+    x_[i] = s.position.x(), y_[i] = s.position.y(), z_[i] = s.position.z();
+    // A source with nothing to give gets content and ratio 0: it then offers max(0, 0) = 0
+    // without a branch in the loop.
+    const bool empty = offers_nothing(s);
+    content_[i] = empty ? 0.0 : s.content;
+    ratio_[i] = empty ? 0.0 : s.content / s.initial;
+    // A_s = 0 once d^e / R_t0^e * r >= 1, i.e. d^2 >= (R_t0^e / r)^(2/e); the margin keeps
+    // rounding near that distance on the safe side.
+    const double zero_power = 1.0 / (inverse_reach_power_ * ratio_[i]);  // d^e at the zero
+    const double zero_sq = reach_exponent_ == 1 ? zero_power * zero_power : zero_power;
+    reach_sq_[i] = empty ? -1.0 : zero_sq * kReachMargin + 1.0;
+  }
+}
+
+template <int kExponent>
+double NutrientField::sum(const Vec3& point, double kappa) const {
+  const std::size_t n = x_.size();
+  const double* x = x_.data();
+  const double* y = y_.data();
+  const double* z = z_.data();
+  const double* content = content_.data();
+  const double* ratio = ratio_.data();
+  const double inverse = inverse_reach_power_;
+  double total = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+    total += offered<kExponent>(squared_distance(x[i], y[i], z[i], point), content[i], ratio[i],
+                                inverse, kappa);
+  return total;
+}
+
+template <int kExponent>
+double NutrientField::sum_candidates(const Vec3& point) const {
+  double total = 0.0;
+  for (const std::uint32_t i : candidates_)
+    total += offered<kExponent>(squared_distance(x_[i], y_[i], z_[i], point), content_[i],
+                                ratio_[i], inverse_reach_power_, 1.0);
+  return total;
+}
+
+void NutrientField::collect_candidates(std::span<const Vec3> group) {
+  Vec3 lo = group[0], hi = group[0];
+  for (const Vec3& p : group) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  candidates_.clear();
+  for (std::size_t i = 0; i < x_.size(); ++i)
+    if (box_distance_sq(lo, hi, x_[i], y_[i], z_[i]) <= reach_sq_[i])
+      candidates_.push_back(static_cast<std::uint32_t>(i));
+}
+
+double NutrientField::available(const Vec3& point, double kappa) const {
+  if (point.y() > sense_below_) return 0.0;
+  return reach_exponent_ == 1 ? sum<1>(point, kappa) : sum<2>(point, kappa);
+}
+
+void NutrientField::sense(std::span<const Vec3> positions, std::span<double> sensed) {
+  // Candidates keep source order, and every source left out adds exactly +0 to a sum of
+  // non-negative terms: the result is the full sum's to the bit.
+  for (std::size_t first = 0; first < positions.size(); first += kSenseGroup) {
+    const std::size_t count = std::min(kSenseGroup, positions.size() - first);
+    collect_candidates(positions.subspan(first, count));
+    for (std::size_t i = first; i < first + count; ++i) {
+      const Vec3& p = positions[i];
+      if (p.y() > sense_below_)
+        sensed[i] = 0.0;
+      else
+        sensed[i] = reach_exponent_ == 1 ? sum_candidates<1>(p) : sum_candidates<2>(p);
+    }
+  }
+}
+
+Vec3 NutrientField::gradient(const Vec3& point) const {
+  return normalised_central_difference(
+      point, gradient_step_, [&](const Vec3& p) { return available(p, gradient_kappa_); });
+}
+
+Vec3 nutrient_gradient(const NutrientParams& params, std::span<const NutrientSource> sources,
+                       const Vec3& point) {
+  return normalised_central_difference(point, params.gradient_step, [&](const Vec3& p) {
+    double total = 0.0;
+    for (const NutrientSource& s : sources)
+      total += available_nutrient(params, s, p, params.gradient_kappa);
+    return total;
+  });
+}
+
+}  // namespace benthic

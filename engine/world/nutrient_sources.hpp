@@ -1,0 +1,86 @@
+// Nutrient sources in the ground (SPEC.md §2.2) and the nutrient gradient (SPEC §5.5).
+//
+// A source holds a content C_t that absorption drains; its initial content C_t0 sets the ratio
+// r = C_t / C_t0 that scales both its strength and its reach term. The available nutrient of a
+// source at a point P, with d = |P_s - P| and R_t0 the reach radius, is
+//     A_s(P, kappa) = max(0, C_t (1 - (d / R_t0)^e r kappa) r),   0 when P.y > sense_below,
+// and a source with C_t <= 0 offers nothing. Note that the reach term is multiplied by r: a
+// depleted source is weaker everywhere near it (its peak C_t r falls as r^2) but its zero
+// distance R_t0 / (r kappa)^(1/e) grows (SPEC's formula, the 2016 code's behaviour).
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "engine/core/vec.hpp"
+#include "engine/core/world_params.hpp"
+
+namespace benthic {
+
+struct NutrientSource {
+  Vec3 position;
+  double content;  // C_t, drained by absorption
+  double initial;  // C_t0
+};
+
+// The world generator of SPEC §2.2: source 0 at the seed with content Q_n, then N_s - 1 sources
+// drawn from std::mt19937(seed mod 2^32), each from three uniforms in the order z, y, x.
+std::vector<NutrientSource> generate_nutrient_sources(const NutrientParams& params,
+                                                      std::int64_t seed, const Vec3& seed_position);
+// The same for a world's parameters (world.seed, world.seed_position).
+std::vector<NutrientSource> generate_nutrient_sources(const WorldParams& params);
+
+// A_s(point, kappa) of one source: what absorption reads, source by source (SPEC §4).
+double available_nutrient(const NutrientParams& params, const NutrientSource& source,
+                          const Vec3& point, double kappa);
+
+// The nutrient gradient at `point` from the sources as they are now (see NutrientField::gradient);
+// equal to the bit to NutrientField::gradient after update(sources).
+Vec3 nutrient_gradient(const NutrientParams& params, std::span<const NutrientSource> sources,
+                       const Vec3& point);
+
+// A snapshot of every source, laid out for fast sums over all of them. Refresh it with `update`
+// whenever contents changed (absorption) and before sensing; its sums give the same bits as
+// summing `available_nutrient` over the sources in order.
+class NutrientField {
+ public:
+  explicit NutrientField(const NutrientParams& params);
+
+  // Copies positions and contents; allocates only when the number of sources grows.
+  void update(std::span<const NutrientSource> sources);
+
+  // Sum over sources of A_s(point, kappa), in source order.
+  double available(const Vec3& point, double kappa) const;
+  // The sensed nutrient c_n of a cell centred at `point` (kappa = 1).
+  double sensed(const Vec3& point) const { return available(point, 1.0); }
+  // c_n of every cell: sensed[i] = sensed(positions[i]), to the bit. Groups of consecutive cells
+  // sum only the sources that can reach their bounding box: the others would add exactly +0.
+  void sense(std::span<const Vec3> positions, std::span<double> sensed);
+  // The normalised central-difference gradient of `available(., gradient_kappa)` sampled at
+  // point +- gradient_step along x, y, z; the zero vector when every difference is 0. The
+  // division axis is dn_axis_sign times this (the caller applies the sign). It reads the
+  // snapshot: after absorption has drained sources, update() first (or use nutrient_gradient).
+  Vec3 gradient(const Vec3& point) const;
+
+ private:
+  template <int kExponent>
+  double sum(const Vec3& point, double kappa) const;
+  template <int kExponent>
+  double sum_candidates(const Vec3& point) const;
+  void collect_candidates(std::span<const Vec3> group);
+
+  double inverse_reach_power_;  // 1 / R_t0^e
+  double sense_below_;
+  double gradient_kappa_;
+  double gradient_step_;
+  int reach_exponent_;
+  // Per source: position, content C_t and ratio r (both 0 for a source with nothing to give).
+  std::vector<double> x_, y_, z_, content_, ratio_;
+  // Per source, the squared distance beyond which it offers exactly 0 at kappa = 1 (with a
+  // safety margin); negative for a source with nothing to give.
+  std::vector<double> reach_sq_;
+  std::vector<std::uint32_t> candidates_;  // sources that may reach the current group of cells
+};
+
+}  // namespace benthic

@@ -1,0 +1,66 @@
+// What to evaluate, apart from how (DESIGN.md): the GA hands tasks to an Evaluator and takes
+// results back in any order; a serial implementation runs them in this process, the MPI farm
+// (jobs/) on worker ranks. Results are always applied by (run, genome id), never by arrival order.
+#pragma once
+
+#include <cstddef>
+#include <deque>
+#include <optional>
+
+#include "engine/core/world_params.hpp"
+#include "evo/condition.hpp"
+#include "evo/individual.hpp"
+
+namespace benthic {
+
+struct EvaluationTask {
+  std::size_t run = 0;  // index of the run in the experiment
+  GenomeId genome_id = kNoGenome;
+  Genome genome;
+  Descriptor descriptor = Descriptor::none;  // the descriptor the run's condition needs
+};
+
+struct EvaluationOutcome {
+  std::size_t run = 0;
+  GenomeId genome_id = kNoGenome;
+  Evaluation evaluation;
+};
+
+// Budgets of one evaluation; an evaluation over budget is a failed evaluation.
+struct EvaluationGuards {
+  int max_steps = 0;          // 0: the steps implied by the duration
+  double wall_seconds = 0.0;  // 0: none
+};
+
+class Evaluator {
+ public:
+  virtual ~Evaluator() = default;
+  virtual void submit(EvaluationTask task) = 0;
+  // Blocks until one submitted task has a result; nullopt when none is in flight.
+  virtual std::optional<EvaluationOutcome> next_result() = 0;
+  virtual std::size_t in_flight() const = 0;
+};
+
+// Simulates one genome and turns the result into an Evaluation: survival, the descriptor the
+// task asks for, and the failure flag and reason (a throwing or non-finite simulation, or one
+// over budget, is a failed evaluation with survival 0). A pure function of its arguments, but
+// for `seconds`.
+Evaluation evaluate_genome(const WorldParams& world, const Genome& genome, Descriptor descriptor,
+                           const EvaluationGuards& guards);
+
+// Evaluates each task in this process, first in first out, when its result is asked for.
+class SerialEvaluator final : public Evaluator {
+ public:
+  SerialEvaluator(const WorldParams& world, const EvaluationGuards& guards)
+      : world_(world), guards_(guards) {}
+  void submit(EvaluationTask task) override { queue_.push_back(std::move(task)); }
+  std::optional<EvaluationOutcome> next_result() override;
+  std::size_t in_flight() const override { return queue_.size(); }
+
+ private:
+  WorldParams world_;
+  EvaluationGuards guards_;
+  std::deque<EvaluationTask> queue_;
+};
+
+}  // namespace benthic
