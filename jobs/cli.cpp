@@ -15,6 +15,7 @@ constexpr AddCommand commands[] = {
     add_validate_command,
     add_job_command,
     add_reference_command,
+    add_run_command,
 };
 
 constexpr const char* description =
