@@ -49,25 +49,7 @@ void CellStore::set_relative_volume(std::size_t i, double v, const WorldParams& 
 }
 
 void CellStore::compact(const std::vector<std::uint8_t>& keep) {
-  benthic::compact(id, keep);
-  benthic::compact(position, keep);
-  benthic::compact(velocity, keep);
-  benthic::compact(angular_velocity, keep);
-  benthic::compact(orientation, keep);
-  benthic::compact(relative_volume, keep);
-  benthic::compact(rest_radius, keep);
-  benthic::compact(radius, keep);
-  benthic::compact(previous_radius, keep);
-  benthic::compact(mass, keep);
-  benthic::compact(pressure, keep);
-  benthic::compact(volume, keep);
-  benthic::compact(area, keep);
-  benthic::compact(free_area, keep);
-  benthic::compact(force, keep);
-  benthic::compact(torque, keep);
-  benthic::compact(queued_force, keep);
-  benthic::compact(solid, keep);
-  benthic::compact(applied_force, keep);
+  for_each_array([&](auto& values) { benthic::compact(values, keep); });
 }
 
 }  // namespace benthic

@@ -42,6 +42,14 @@ struct CellStore {
   void set_relative_volume(std::size_t i, double v, const WorldParams& params);
   // Removes the cells whose keep flag is 0, keeping the others in order.
   void compact(const std::vector<std::uint8_t>& keep);
+
+  // Calls f on every per-cell array, so that whole-store operations list the fields once.
+  template <class F>
+  void for_each_array(F&& f) {
+    f(id), f(position), f(velocity), f(angular_velocity), f(orientation), f(relative_volume);
+    f(rest_radius), f(radius), f(previous_radius), f(mass), f(pressure), f(volume), f(area);
+    f(free_area), f(force), f(torque), f(queued_force), f(solid), f(applied_force);
+  }
 };
 
 // Rest volume and rest area of a cell of rest radius r.

@@ -32,20 +32,7 @@ void CellBiology::add_daughter(std::size_t mother, CellId mother_id, RandomStrea
 }
 
 void CellBiology::compact(const std::vector<std::uint8_t>& keep) {
-  benthic::compact(parent, keep);
-  benthic::compact(light, keep);
-  benthic::compact(nutrient, keep);
-  benthic::compact(state, keep);
-  benthic::compact(age, keep);
-  benthic::compact(choice, keep);
-  benthic::compact(axis_pending, keep);
-  benthic::compact(division_axis, keep);
-  benthic::compact(morphogen_timer, keep);
-  benthic::compact(sensed_morphogen, keep);
-  benthic::compact(emission, keep);
-  benthic::compact(sensed_nutrient, keep);
-  benthic::compact(sensed_light, keep);
-  benthic::compact(random, keep);
+  for_each_array([&](auto& values) { benthic::compact(values, keep); });
 }
 
 }  // namespace benthic

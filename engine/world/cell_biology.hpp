@@ -40,6 +40,14 @@ struct CellBiology {
   // energies (already halved by the caller), age 0, quiescent, morphogen timer due.
   void add_daughter(std::size_t mother, CellId mother_id, RandomStream stream);
   void compact(const std::vector<std::uint8_t>& keep);
+
+  // Calls f on every per-cell array, so that whole-store operations list the fields once.
+  template <class F>
+  void for_each_array(F&& f) {
+    f(parent), f(light), f(nutrient), f(state), f(age), f(choice), f(axis_pending);
+    f(division_axis), f(morphogen_timer), f(sensed_morphogen), f(emission), f(sensed_nutrient);
+    f(sensed_light), f(random);
+  }
 };
 
 }  // namespace benthic
