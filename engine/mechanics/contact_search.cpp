@@ -40,22 +40,32 @@ void ContactSearch::rebuild_candidates(const CellStore& cells) {
   reference_radius_.assign(cells.radius.begin(), cells.radius.end());
 }
 
-void ContactSearch::add_candidates_of_new_cells(const CellStore& cells) {
-  const std::size_t old_count = reference_id_.size();
-  for (std::uint32_t k = static_cast<std::uint32_t>(old_count); k < cells.size(); ++k) {
-    for (std::uint32_t j = 0; j < k; ++j) {
-      // An older cell may already have drifted since the build: widen the margin by its drift.
-      const double margin = j < old_count ? kSkin + drift(cells, j) : kSkin;
-      const double reach = cells.radius[j] + cells.radius[k] + margin;
-      if ((cells.position[k] - cells.position[j]).squaredNorm() < reach * reach)
-        candidates_.emplace_back(j, k);
+void ContactSearch::refresh_stale_cells(const CellStore& cells) {
+  const std::size_t n = cells.size();
+  // Candidates of stale cells are found again: drop their old ones first.
+  std::erase_if(candidates_,
+                [&](const auto& pair) { return stale_[pair.first] || stale_[pair.second]; });
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (!stale_[i]) continue;
+    for (std::uint32_t j = 0; j < n; ++j) {
+      if (j == i || (stale_[j] && j < i))
+        continue;  // a stale pair is added once, by its lower cell
+      // Both references are reset to now for a stale pair; an up-to-date partner keeps its own
+      // reference, so the margin covers its drift since.
+      const double margin = stale_[j] ? kSkin : kSkin + drift_[j];
+      const double reach = cells.radius[i] + cells.radius[j] + margin;
+      if ((cells.position[j] - cells.position[i]).squaredNorm() < reach * reach)
+        candidates_.emplace_back(std::min(i, j), std::max(i, j));
     }
   }
-  // The new cells' references are now; the older cells keep theirs.
-  for (std::size_t k = old_count; k < cells.size(); ++k) {
-    reference_id_.push_back(cells.id[k]);
-    reference_position_.push_back(cells.position[k]);
-    reference_radius_.push_back(cells.radius[k]);
+  reference_id_.resize(n);
+  reference_position_.resize(n);
+  reference_radius_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!stale_[i]) continue;
+    reference_id_[i] = cells.id[i];
+    reference_position_[i] = cells.position[i];
+    reference_radius_[i] = cells.radius[i];
   }
 }
 
@@ -70,14 +80,21 @@ void ContactSearch::find_new_contacts(const CellStore& cells, std::vector<Contac
   bool rebuild = old_count == 0 || n < old_count ||
                  !std::equal(reference_id_.begin(), reference_id_.end(), cells.id.begin());
   if (!rebuild) {
-    double worst = 0;
-    for (std::size_t i = 0; i < old_count; ++i) worst = std::max(worst, drift(cells, i));
-    rebuild = 2.0 * worst > kSkin;
+    // Daughters appended since are stale by birth; the others when they drifted too far.
+    stale_.assign(n, 1);
+    drift_.assign(n, 0.0);
+    std::size_t stale_count = n - old_count;
+    for (std::size_t i = 0; i < old_count; ++i) {
+      drift_[i] = drift(cells, i);
+      stale_[i] = 2.0 * drift_[i] > kSkin;
+      stale_count += stale_[i];
+    }
+    if (stale_count * 8 > n)
+      rebuild = true;
+    else if (stale_count > 0)
+      refresh_stale_cells(cells);
   }
-  if (rebuild)
-    rebuild_candidates(cells);
-  else if (n > old_count)
-    add_candidates_of_new_cells(cells);
+  if (rebuild) rebuild_candidates(cells);
 
   adjacency_.rebuild(contacts, n);
   const double tolerance = params.mechanics.contact_tolerance;

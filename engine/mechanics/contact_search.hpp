@@ -17,11 +17,12 @@ double membrane_distance(std::size_t cell, const Vec3& u, const CellStore& cells
                          const std::vector<Contact>& contacts, const ContactAdjacency& adjacency);
 
 // New contacts are looked for among candidate pairs (a Verlet list): the pairs closer than
-// R_a + R_b + skin when the list was built. The list is rebuilt with the grid whenever some cell
-// has moved or grown by more than skin / 2 since, which keeps the search exact: a pair outside
-// the list cannot have come within contact distance. Daughters appended since the last build
-// get their candidates by a scan over every cell, with a margin that covers the older cells'
-// drift; any removal of cells rebuilds the list.
+// R_a + R_b + skin when the list was built. Each cell keeps the position and radius it had when
+// its candidates were last found; a cell that has since moved or grown by more than skin / 2
+// ("stale", daughters included) gets its candidates found again, against every cell, with a
+// margin that covers the other cell's own drift. Then no pair outside the list can have come
+// within contact distance, so the search is exact. A full rebuild on the grid happens when many
+// cells are stale at once, and after any removal of cells.
 class ContactSearch {
  public:
   // Appends, in (a, b) order, a contact for every pair of cells that is not yet in contact, whose
@@ -40,7 +41,7 @@ class ContactSearch {
   // Movement plus growth of cell i since the list was built.
   double drift(const CellStore& cells, std::size_t i) const;
   void rebuild_candidates(const CellStore& cells);
-  void add_candidates_of_new_cells(const CellStore& cells);
+  void refresh_stale_cells(const CellStore& cells);
 
   UniformGrid grid_;
   ContactAdjacency adjacency_;
@@ -48,6 +49,8 @@ class ContactSearch {
   std::vector<CellId> reference_id_;
   std::vector<Vec3> reference_position_;
   std::vector<double> reference_radius_;
+  std::vector<std::uint8_t> stale_;
+  std::vector<double> drift_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> found_;
   std::size_t rebuilds_ = 0;
 };

@@ -72,3 +72,56 @@ TEST(ContactSearch, ExistingContactPlanesShortenTheMembraneDistance) {
 
 }  // namespace
 }  // namespace benthic
+
+namespace benthic {
+namespace {
+
+// After every step of a scene where cells grow, divide and die, every pair that satisfies the
+// contact criterion is in contact: the Verlet list never misses a pair.
+TEST(ContactSearch, CandidateListMissesNoPairWhileCellsGrowDivideAndDie) {
+  test::Scene s;
+  s.add({0, -20, 0});
+  RandomStream rng(3, Purpose::test);
+  std::uint32_t next_id = 1;
+  for (int step = 0; step < 2600; ++step) {
+    const std::size_t n = s.cells.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      if (s.cells.relative_volume[i] >= 2.0 && s.cells.size() < 120) {
+        Vec3 axis(rng.normal(), rng.normal(), rng.normal());
+        axis.normalize();
+        s.cells.set_relative_volume(i, 1.0, s.params);
+        s.cells.radius[i] = 40;
+        s.cells.position[i] -= 4.4 * axis;
+        s.cells.add(CellId{next_id++}, s.cells.position[i] + 44.0 * axis, 1.0, s.params);
+      } else {
+        s.cells.set_relative_volume(i, std::min(2.0, s.cells.relative_volume[i] + 0.004), s.params);
+      }
+    }
+    if (step % 500 == 499 && s.cells.size() > 4) {  // a few deaths
+      std::vector<std::uint8_t> keep(s.cells.size(), 1);
+      keep[1] = keep[s.cells.size() / 2] = 0;
+      remap_contacts(s.contacts, keep);
+      s.cells.compact(keep);
+    }
+    s.step();
+    ContactAdjacency adjacency;
+    adjacency.rebuild(s.contacts, s.cells.size());
+    std::set<std::pair<std::uint32_t, std::uint32_t>> in_contact;
+    for (const Contact& c : s.contacts) in_contact.emplace(c.a, c.b);
+    for (std::uint32_t i = 0; i < s.cells.size(); ++i)
+      for (std::uint32_t j = i + 1; j < s.cells.size(); ++j) {
+        const Vec3 delta = s.cells.position[j] - s.cells.position[i];
+        const double d = delta.norm();
+        if (d >= s.cells.radius[i] + s.cells.radius[j] || d < 1e-9) continue;
+        const Vec3 u = delta / d;
+        const double membranes = membrane_distance(i, u, s.cells, s.contacts, adjacency) +
+                                 membrane_distance(j, -u, s.cells, s.contacts, adjacency);
+        if (d < s.params.mechanics.contact_tolerance * membranes)
+          ASSERT_TRUE(in_contact.count({i, j})) << "step " << step << " pair " << i << "," << j;
+      }
+  }
+  EXPECT_GT(s.cells.size(), 40u);
+}
+
+}  // namespace
+}  // namespace benthic
