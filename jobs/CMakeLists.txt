@@ -4,7 +4,8 @@ list(FILTER jobs_sources EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(jobs STATIC ${jobs_sources})
 target_include_directories(jobs PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(jobs PUBLIC io MPI::MPI_CXX CLI11::CLI11)
-target_compile_definitions(jobs PUBLIC BENTHIC_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(jobs PUBLIC BENTHIC_VERSION="${PROJECT_VERSION}"
+                           BENTHIC_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_executable(benthic main.cpp)
 target_link_libraries(benthic PRIVATE jobs)
