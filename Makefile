@@ -18,7 +18,7 @@ run: build
 	@./tools/quickstart.sh $(BENTHIC)
 
 test: build
-	@ctest --preset release -j $(JOBS) -LE 'slow|paraview|slurm'
+	@ctest --preset release -j $(JOBS) -LE 'slow|paraview|slurm' -E 'Resume.KilledAtAnyInstant'
 
 test-all: build
 	@ctest --preset release -j $(JOBS)

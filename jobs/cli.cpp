@@ -16,6 +16,10 @@ constexpr AddCommand commands[] = {
     add_job_command,
     add_reference_command,
     add_run_command,
+    add_compare_command,
+    add_resume_command,
+    add_info_command,
+    add_simulate_command,
 };
 
 constexpr const char* description =

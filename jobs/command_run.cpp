@@ -1,43 +1,69 @@
-// `benthic run JOB.toml`: evolves every run of the job (conditions x seeds).
+// `benthic run JOB.toml [--out DIR] [--force]`: evolves every run of the job (conditions x
+// seeds), storing everything in DIR (jobs/experiment_store.hpp).
 #include <CLI/CLI.hpp>
 #include <memory>
 
 #include "io/job_file.hpp"
 #include "jobs/commands.hpp"
-#include "jobs/console_progress.hpp"
 #include "jobs/evaluator_factory.hpp"
 #include "jobs/experiment.hpp"
+#include "jobs/experiment_store.hpp"
 #include "jobs/stop_signal.hpp"
 
 namespace benthic {
+namespace {
+
+struct RunArguments {
+  JobArguments job;
+  std::string out;
+  bool force = false;
+};
+
+}  // namespace
 
 void add_run_command(CLI::App& app, const Console& console) {
-  auto args = std::make_shared<JobArguments>();
+  auto args = std::make_shared<RunArguments>();
   CLI::App* command = app.add_subcommand(
       "run",
       "Evolve every run of a job: each condition with each of its seeds. Without mpirun (or with "
       "one rank) every evaluation runs in this process; under `mpirun -np N` rank 0 runs the "
       "genetic algorithm of every run and ranks 1..N-1 evaluate genomes. One progress line is "
       "printed per generation of each run.");
-  add_job_arguments(*command, *args);
+  command->footer(
+      "Writes DIR/experiment.h5 (the job and the table of runs), DIR/runs/<run>.h5 (every "
+      "generation), DIR/checkpoints/<run>/ (to continue with `benthic resume DIR`), "
+      "DIR/trajectories/<run>/ (replays for ParaView) and DIR/status.json. Inspect them with "
+      "`benthic info DIR`; docs/hdf5-schema.md describes every dataset. SIGTERM, SIGUSR1 or "
+      "Ctrl-C stop the job at the next result; the runs are checkpointed after every generation.");
+  add_job_arguments(*command, args->job);
+  command
+      ->add_option("--out", args->out, "the output directory (default: results/<experiment.name>)")
+      ->type_name("DIR");
+  command->add_flag("--force", args->force,
+                    "start over in an output directory that already holds an experiment, "
+                    "deleting its results");
   command->callback([args, console] {
-    const ResolvedJob job = load_job(args->path, args->overrides);
+    const ResolvedJob job = load_job(args->job.path, args->job.overrides);
     const JobParams& p = job.params;
-    install_stop_signals();
+    const std::filesystem::path out =
+        args->out.empty() ? default_output_directory(p) : std::filesystem::path(args->out);
+    ExperimentStore store = ExperimentStore::create(
+        out, p, h5::current_provenance(BENTHIC_VERSION, process_count()), args->force);
     std::vector<Run> runs;
     for (const RunSpec& spec : expand_runs(p.experiment))
       runs.emplace_back(spec, p.evo, p.world.input_count());
-    auto evaluator = make_evaluator(p, stop_requested, console.err);
-    ConsoleProgress progress(console.out, runs.size(), p.evo.evolution.generations);
     console.out << "benthic run: " << runs.size() << " runs of " << p.evo.evolution.population
                 << " genomes for " << p.evo.evolution.generations << " generations ("
-                << enum_name(p.preset) << " preset), " << process_count() << " process(es)"
-                << std::endl;
-    ExperimentDriver driver(std::move(runs), *evaluator, progress);
-    if (!driver.run(stop_requested))
+                << enum_name(p.preset) << " preset), " << process_count()
+                << " process(es), results in " << out.string() << std::endl;
+    const std::size_t count = runs.size();
+    if (!evolve_and_store(std::move(runs), p, store, console.out, console.err))
       throw std::runtime_error("stopped by signal " + std::to_string(stop_signal()) +
-                               " before the job finished");
-    console.out << "benthic run: all " << driver.runs().size() << " runs finished" << std::endl;
+                               " before the job finished; every run is checkpointed: continue "
+                               "with `benthic resume " +
+                               out.string() + "`");
+    console.out << "benthic run: all " << count << " runs finished\n"
+                << store.summary() << std::endl;
   });
 }
 

@@ -28,6 +28,10 @@ void add_validate_command(CLI::App& app, const Console& console);
 void add_job_command(CLI::App& app, const Console& console);
 void add_reference_command(CLI::App& app, const Console& console);
 void add_run_command(CLI::App& app, const Console& console);
+void add_compare_command(CLI::App& app, const Console& console);
+void add_resume_command(CLI::App& app, const Console& console);
+void add_info_command(CLI::App& app, const Console& console);
+void add_simulate_command(CLI::App& app, const Console& console);
 
 // The job a subcommand works on: the JOB.toml positional and its repeatable --set overrides.
 struct JobArguments {

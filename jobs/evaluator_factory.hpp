@@ -11,8 +11,10 @@
 
 namespace benthic {
 
-// `stop_requested` lets a blocking wait for results give up early (SIGTERM, SIGUSR1): the
-// evaluator's next_result() then returns nullopt.
+// Under mpirun with N > 1 processes (rank 0 calling), the MPI farm: the job goes to the N - 1
+// workers, which evaluate while this process runs the GA (jobs/mpi_evaluator.hpp). Otherwise (no
+// MPI, or one rank) the serial evaluator. `stop_requested` lets a blocking wait for results give
+// up early (SIGTERM, SIGUSR1): the evaluator's next_result() then returns nullopt.
 std::unique_ptr<Evaluator> make_evaluator(const JobParams& job,
                                           std::function<bool()> stop_requested, std::ostream& log);
 

@@ -1,6 +1,45 @@
-// benthic's entry point: the only place that initialises MPI (see jobs/cli.hpp).
+// benthic's entry point: the only place that initialises MPI. Started by mpirun, rank 0 runs the
+// command line and the other ranks serve it as the farm's workers until it ends (whatever the
+// command and however it ends), so that every rank leaves main() normally. Started alone, MPI is
+// never initialised (docs/mpi-farm.md).
+#include <exception>
+#include <iostream>
+
 #include "jobs/cli.hpp"
+#include "jobs/commands.hpp"
+#include "jobs/mpi_evaluator.hpp"
+#include "jobs/mpi_session.hpp"
+#include "jobs/mpi_worker.hpp"
+#include "jobs/stop_signal.hpp"
+
+namespace {
+
+// run_cli turns every error into a message and a status; anything else still ends the command.
+int run_cli_no_matter_what(int argc, char** argv) {
+  try {
+    return benthic::run_cli(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "benthic: " << e.what() << std::endl;
+  } catch (...) {
+    std::cerr << "benthic: unexpected error" << std::endl;
+  }
+  return benthic::exit_failure;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  return benthic::run_cli(argc, argv);
+  if (!benthic::launched_by_mpi_launcher()) return benthic::run_cli(argc, argv);
+
+  benthic::MpiSession mpi(argc, argv);
+  if (mpi.rank() != benthic::kMasterRank) {
+    // mpirun forwards SIGTERM and SIGUSR1 to every rank; stopping is the master's decision, so
+    // a worker only notes them and goes on until the master says shut down.
+    benthic::install_stop_signals();
+    benthic::run_worker(mpi.communicator(), std::cerr);
+    return 0;
+  }
+  const int status = run_cli_no_matter_what(argc, argv);
+  benthic::shut_down_workers(mpi.communicator());
+  return status;
 }

@@ -30,3 +30,22 @@ benthic_add_test_dir(jobs jobs)
 if(BENTHIC_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# MPI tests (label `mpi`): the farm under mpirun. The farm's gtest executable runs with 3 ranks
+# (rank 0 tests, the others serve as workers); tests/jobs/mpi_ranks_test.sh runs `benthic`
+# itself with 1, 2 and 3 ranks. Open MPI needs to be told it may run as root and oversubscribe
+# the cores (2 cores here); other MPIs ignore these variables. RUN_SERIAL: ranks compete with
+# other tests for the cores otherwise.
+set(benthic_mpi_environment
+    OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1)
+add_test(NAME jobs_mpi_farm_3_ranks
+         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 ${MPIEXEC_PREFLAGS}
+                 $<TARGET_FILE:jobs_mpi_farm_test> ${MPIEXEC_POSTFLAGS})
+foreach(mode ranks shutdown signals)
+  add_test(NAME jobs_mpi_${mode}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/jobs/mpi_ranks_test.sh ${mode}
+                   $<TARGET_FILE:benthic> ${MPIEXEC_EXECUTABLE})
+endforeach()
+set_tests_properties(jobs_mpi_farm_3_ranks jobs_mpi_ranks jobs_mpi_shutdown jobs_mpi_signals
+                     PROPERTIES LABELS "jobs;mpi" ENVIRONMENT "${benthic_mpi_environment}"
+                                RUN_SERIAL TRUE TIMEOUT 600)

@@ -12,7 +12,8 @@ if [ -e "$out/experiment.h5" ]; then
 else
   command=("$benthic" run jobs/quickstart.toml --out "$out")
 fi
-if command -v mpirun >/dev/null 2>&1; then
+# The MPI farm is opt-in until its tests pass on every machine: BENTHIC_MPI=1 make run.
+if [ "${BENTHIC_MPI:-0}" = 1 ] && command -v mpirun >/dev/null 2>&1; then
   flags=(-np $((cores + 1)) --oversubscribe)
   [ "$(id -u)" -eq 0 ] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
   echo "quickstart: mpirun ${flags[*]} ${command[*]}"

@@ -1,0 +1,107 @@
+// The messages of the MPI farm (docs/mpi-farm.md): what the master (rank 0) and the workers send
+// each other, as bytes. A message's kind travels as its MPI tag; its body is a Boost.Serialization
+// binary archive that starts with the message format version and the kind again, so that a body
+// read as the wrong kind, or written by another build of the format, is refused with a clear
+// error instead of being misread. This file knows nothing of MPI: jobs/ moves the bytes.
+//
+// Binary archives copy doubles bit for bit (NaN and infinities included), which rank-count
+// independence needs; they assume every rank has the same byte order and type sizes, as the
+// nodes of one cluster do.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include <boost/serialization/string.hpp>
+#include <boost/serialization/vector.hpp>
+
+#include "engine/core/param_info.hpp"
+#include "evo/evaluator.hpp"
+#include "io/job_params.hpp"
+
+namespace benthic {
+
+// The kinds, numbered as their MPI tags.
+enum class MessageKind : int {
+  job = 1,       // master -> worker: the resolved job (job_to_json); once per farm evaluator
+  task = 2,      // master -> worker: one EvaluationTask to evaluate
+  result = 3,    // worker -> master: the EvaluationOutcome of the worker's task
+  shutdown = 4,  // master -> worker: leave the worker loop (empty body)
+};
+inline constexpr EnumNames<MessageKind, 4> enum_names(MessageKind) {
+  return {{{"job", MessageKind::job},
+           {"task", MessageKind::task},
+           {"result", MessageKind::result},
+           {"shutdown", MessageKind::shutdown}}};
+}
+
+// Raised for a body that cannot be decoded: what() names the kind and the problem.
+class MessageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Bumped whenever a serialize() below changes.
+inline constexpr std::uint32_t kMessageFormatVersion = 1;
+
+std::string encode_job(const JobParams& job);
+JobParams decode_job(std::string_view body);
+std::string encode_task(const EvaluationTask& task);
+EvaluationTask decode_task(std::string_view body);
+std::string encode_result(const EvaluationOutcome& outcome);
+EvaluationOutcome decode_result(std::string_view body);
+std::string encode_shutdown();
+void decode_shutdown(std::string_view body);
+
+// The Boost.Serialization of the types that cross ranks, found by argument-dependent lookup.
+// Reuse these (e.g. for checkpoints) rather than write others: two serialize() of one type in
+// two files would break the one-definition rule.
+
+// `ar & a & b ...`, written as a fold (which clang-format leaves readable).
+template <class Archive, class... Fields>
+void serialize_fields(Archive& ar, Fields&... fields) {
+  (ar & ... & fields);
+}
+
+template <class Archive>
+void serialize(Archive& ar, Protein& p, unsigned) {
+  serialize_fields(ar, p.id, p.enh, p.inh);
+}
+
+template <class Archive>
+void serialize(Archive& ar, Genome& g, unsigned) {
+  serialize_fields(ar, g.inputs, g.outputs, g.regulatory, g.beta, g.delta);
+}
+
+template <class Archive>
+void serialize(Archive& ar, Evaluation& e, unsigned) {
+  serialize_fields(ar, e.survival, e.descriptor, e.failed, e.failure_reason, e.seconds);
+}
+
+// Indices, strong ids and enums travel as fixed-width integers (Boost would narrow an enum to
+// int); a saved object is only read, the copy is written back when loading.
+template <class Archive, class T, class Wire>
+void serialize_as(Archive& ar, T& value) {
+  Wire wire = static_cast<Wire>(value);
+  serialize_fields(ar, wire);
+  if constexpr (Archive::is_loading::value) value = static_cast<T>(wire);
+}
+
+template <class Archive>
+void serialize(Archive& ar, EvaluationTask& t, unsigned) {
+  serialize_as<Archive, std::size_t, std::uint64_t>(ar, t.run);
+  serialize_as<Archive, GenomeId, std::uint64_t>(ar, t.genome_id);
+  serialize_fields(ar, t.genome);
+  serialize_as<Archive, Descriptor, std::int32_t>(ar, t.descriptor);
+}
+
+template <class Archive>
+void serialize(Archive& ar, EvaluationOutcome& o, unsigned) {
+  serialize_as<Archive, std::size_t, std::uint64_t>(ar, o.run);
+  serialize_as<Archive, GenomeId, std::uint64_t>(ar, o.genome_id);
+  serialize_fields(ar, o.evaluation);
+}
+
+}  // namespace benthic

@@ -1,0 +1,178 @@
+// `benthic simulate GENOME.json [--job JOB.toml] [--preset NAME] [--set k=v]... [--json]`: one
+// evaluation of one genome, its survival, stop reason and descriptors (SPEC.md §1, §7).
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "engine/world/simulate.hpp"
+#include "io/genome_file.hpp"
+#include "io/job_file.hpp"
+#include "jobs/commands.hpp"
+
+namespace benthic {
+namespace {
+
+struct SimulateArguments {
+  std::string genome;
+  std::string job;  // empty: the preset's defaults
+  std::string preset;
+  std::vector<std::string> overrides;
+  bool json = false;
+};
+
+// The world the genome is evaluated in: the job file's, or the defaults of a TOML text that only
+// names the preset, so that both go through the same resolution and validation.
+ResolvedJob resolve_world(const SimulateArguments& args) {
+  std::vector<std::string> overrides;
+  // --preset is `--set preset=NAME` first, so that an explicit --set still wins over it.
+  if (!args.preset.empty()) overrides.push_back("preset=" + args.preset);
+  overrides.insert(overrides.end(), args.overrides.begin(), args.overrides.end());
+  if (!args.job.empty()) return load_job(args.job, overrides);
+  return parse_job("", "command line", overrides);
+}
+
+std::string fixed(double value, int decimals) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  return text;
+}
+
+// One image of Nm2 in a few numbers: how many pixels the organism covers, the largest pixel and
+// the sum of all pixels (the cells the image saw, weighted by the pixels they cover).
+std::string image_summary(std::span<const double> image) {
+  const auto covered = std::count_if(image.begin(), image.end(), [](double v) { return v > 0; });
+  double largest = 0, sum = 0;
+  for (double v : image) largest = std::max(largest, v), sum += v;
+  char text[96];
+  std::snprintf(text, sizeof text, "%9td %9.2f %9.1f", covered, largest, sum);
+  return text;
+}
+
+// Nm1 and the Nm2 summary, one line per snapshot.
+void print_snapshots(std::ostream& out, const DescriptorParams& params, const Descriptors& d) {
+  const int side = params.image_size;
+  const std::size_t pixels = static_cast<std::size_t>(side) * side;
+  out << "snapshots  Nm1 (cells, min y / 40) and Nm2 (" << side << "x" << side
+      << " images: covered pixels, largest pixel, sum)\n";
+  char text[96];
+  for (std::size_t s = 0; s < kSnapshots; ++s) {
+    const double count = d.nm1[2 * s];
+    if (count == kUnreachedSnapshotCount)
+      std::snprintf(text, sizeof text, "  t=%-7g %16s", params.snapshot_times[s], "not reached");
+    else
+      std::snprintf(text, sizeof text, "  t=%-7g %6g %9.3f", params.snapshot_times[s], count,
+                    d.nm1[2 * s + 1]);
+    out << text;
+    if (d.nm2.size() >= (s + 1) * pixels)
+      out << "   " << image_summary(std::span(d.nm2).subspan(s * pixels, pixels));
+    out << "\n";
+  }
+}
+
+void print_text(std::ostream& out, const SimulateArguments& args, const JobParams& job,
+                const SimulationResult& r) {
+  const Descriptors& d = r.descriptors;
+  out << "genome     " << args.genome << "\n"
+      << "world      " << (args.job.empty() ? "the preset's defaults" : "job " + args.job) << ", "
+      << enum_name(job.preset) << " preset, world seed " << job.world.world.seed << "\n"
+      << "survival   " << fixed(r.survival, 4) << " (stop: " << enum_name(r.stop) << ")\n";
+  if (r.failed) out << "failed     " << r.failure << "\n";
+  out << "steps      " << r.steps << "\n"
+      << "max cells  " << r.max_cells << "\n"
+      << "Nm0        survival " << fixed(d.nm0[0], 4) << ", max cells " << d.nm0[1]
+      << ", lowest centre / 40 " << fixed(d.nm0[2], 3) << "\n";
+  print_snapshots(out, job.world.descriptors, d);
+  out << "wall time  " << fixed(r.wall_seconds, 3) << " s\n";
+}
+
+nlohmann::ordered_json result_json(const SimulateArguments& args, const LoadedGenome& genome,
+                                   const JobParams& job, const SimulationResult& r) {
+  nlohmann::ordered_json j;
+  j["genome"] = args.genome;
+  j["genome_format"] = genome.format == GenomeFormat::benthic ? "benthic" : "original-2016";
+  j["warnings"] = genome.warnings;
+  j["job"] = args.job.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(args.job);
+  j["overrides"] = args.overrides;
+  j["preset"] = enum_name(job.preset);
+  j["world_seed"] = job.world.world.seed;
+  j["survival"] = r.survival;
+  j["stop"] = enum_name(r.stop);
+  j["failed"] = r.failed;
+  j["failure"] = r.failure;
+  j["steps"] = r.steps;
+  j["max_cells"] = r.max_cells;
+  j["descriptors"] = {{"snapshot_times", job.world.descriptors.snapshot_times},
+                      {"image_size", job.world.descriptors.image_size},
+                      {"nm0", r.descriptors.nm0},
+                      {"nm1", r.descriptors.nm1},
+                      {"nm2", r.descriptors.nm2}};
+  j["wall_seconds"] = r.wall_seconds;
+  return j;
+}
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app, const Console& console) {
+  CLI::App* command = app.add_subcommand(
+      "simulate", "evaluate one genome: its survival, stop reason, cells and descriptors");
+  command->footer(
+      "Develops the genome's organism from its seed until it dies, exceeds world.max_cells or "
+      "outlives world.duration (SPEC.md 1), in the world of the job file, or of the preset's "
+      "defaults without one, --set applied last. Prints the survival time and why the run "
+      "stopped, the largest number of cells, the descriptors Nm0 and Nm1 and a summary of the "
+      "Nm2 images (covered pixels, largest pixel, sum per snapshot), the number of steps and the "
+      "wall time; --json prints all of it with the full descriptors. The job's [guards] are the "
+      "evaluation's budgets: a run over budget is reported as failed (exit status 0 still: the "
+      "evaluation itself is the result). Warnings of the genome import (a dropped bias input) go "
+      "to stderr. The result is a pure function of the genome and the world (world.seed "
+      "included); only the wall time varies.\n"
+      "Examples:\n"
+      "  benthic simulate tests/data/genomes/small_paper.json\n"
+      "  benthic simulate best.json --job jobs/paper.toml --set world.seed=7 --json\n"
+      "  benthic simulate grn_2016.txt --preset original-2016");
+  auto args = std::make_shared<SimulateArguments>();
+  command
+      ->add_option("GENOME", args->genome,
+                   "the genome file: benthic JSON (docs/genome-file.md) or a 2016 GRN file")
+      ->required();
+  command->add_option("--job", args->job,
+                      "the job file (TOML) whose world the genome lives in; default: the world of "
+                      "the preset's defaults");
+  command
+      ->add_option("--preset", args->preset,
+                   "the preset the world starts from: paper (default) or original-2016; with "
+                   "--job it replaces the file's preset (as --set preset=NAME)")
+      ->type_name("NAME");
+  command
+      ->add_option("--set", args->overrides,
+                   "override one key of the world or guards: SECTION.KEY=VALUE, the value written "
+                   "as in TOML (--set world.seed=7, --set guards.max_steps=1000); repeatable, it "
+                   "wins over the job file and --preset")
+      ->type_name("SECTION.KEY=VALUE")
+      ->allow_extra_args(false);
+  command->add_flag("--json", args->json,
+                    "print one JSON object instead: the genome, the world (preset, seed, job, "
+                    "overrides), the import warnings, the result and the full Nm0, Nm1 and Nm2");
+  // --record OUT.h5 (the trajectory's frames) will be added here, passing a Recorder to simulate.
+  command->callback([args, console] {
+    const ResolvedJob job = resolve_world(*args);
+    const JobParams& p = job.params;
+    const LoadedGenome genome = load_genome(args->genome, p.world.grn);
+    for (const std::string& warning : genome.warnings)
+      console.err << "benthic simulate: warning: " << warning << "\n";
+    const SimulationResult result =
+        simulate(p.world, genome.genome, nullptr, {p.guards.max_steps, p.guards.wall_seconds});
+    if (args->json)
+      console.out << result_json(*args, genome, p, result).dump(2) << "\n";
+    else
+      print_text(console.out, *args, p, result);
+  });
+}
+
+}  // namespace benthic

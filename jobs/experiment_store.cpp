@@ -1,0 +1,505 @@
+#include "jobs/experiment_store.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "engine/world/descriptors.hpp"
+#include "evo/breeding.hpp"
+#include "io/checkpoint.hpp"
+#include "io/genome_file.hpp"
+#include "io/h5/atomic_file.hpp"
+#include "io/job_file.hpp"
+#include "io/run_file.hpp"
+#include "io/trajectory_file.hpp"
+#include "jobs/console_progress.hpp"
+#include "jobs/evaluator_factory.hpp"
+#include "jobs/stop_signal.hpp"
+
+namespace benthic {
+namespace {
+
+// "section.key" -> value text, for every leaf of a job's JSON.
+void flatten(const nlohmann::ordered_json& value, const std::string& prefix,
+             std::map<std::string, std::string>& leaves) {
+  if (value.is_object()) {
+    for (const auto& [key, child] : value.items())
+      flatten(child, prefix.empty() ? key : prefix + "." + key, leaves);
+    return;
+  }
+  leaves[prefix] = value.dump();
+}
+
+// The only key resume may change: extending (or finishing earlier) a run changes nothing that
+// was already computed.
+constexpr const char* kGenerationsKey = "evolution.generations";
+
+std::vector<std::string> differences_but_generations(const JobParams& before,
+                                                     const JobParams& after) {
+  std::vector<std::string> all = job_differences(before, after);
+  std::erase_if(all, [](const std::string& d) {
+    return d.rfind(kGenerationsKey + std::string(":"), 0) == 0;
+  });
+  return all;
+}
+
+std::string joined(const std::vector<std::string>& lines, const std::string& indent) {
+  std::string text;
+  for (const std::string& line : lines) text += "\n" + indent + line;
+  return text;
+}
+
+// The keyed-by-generation file names gen-NNNNN of trajectories.
+std::vector<std::pair<int, std::filesystem::path>> trajectory_files(
+    const std::filesystem::path& directory) {
+  std::vector<std::pair<int, std::filesystem::path>> found;
+  std::error_code error;
+  if (!std::filesystem::is_directory(directory, error)) return found;
+  for (const auto& entry : std::filesystem::directory_iterator(directory)) {
+    int generation = 0;
+    char extension[8] = {};
+    const std::string name = entry.path().filename().string();
+    if (std::sscanf(name.c_str(), "gen-%d.%7s", &generation, extension) == 2)
+      found.emplace_back(generation, entry.path());
+  }
+  return found;
+}
+
+// Removes the trajectories a resumed run will write again, and those its job no longer asks
+// for (the old last generation of an extended run); the others get the job as it now is. The
+// directory then ends as an uninterrupted job leaves it.
+void update_trajectories(const std::filesystem::path& directory, int from_generation,
+                         const JobParams& job, const std::string& job_json) {
+  for (const auto& [generation, path] : trajectory_files(directory)) {
+    if (generation >= from_generation || !trajectory_due(generation, job))
+      std::filesystem::remove(path);
+    else if (path.extension() == ".h5")
+      replace_trajectory_job(path, job_json);
+  }
+}
+
+// Checkpoints newer than the one a run resumes from (damaged ones, or ones a kill left ahead of
+// the run file) would only confuse a later resume; the run writes them again.
+void remove_checkpoints_after(const std::filesystem::path& directory, int generation) {
+  for (const CheckpointFile& file : list_checkpoints(directory))
+    if (file.generation > generation) std::filesystem::remove(file.path);
+}
+
+RunFileHeader run_header(const RunSpec& spec, const JobParams& job, const std::string& job_json,
+                         const h5::Provenance& provenance) {
+  return {spec, job.experiment.name, job_json, stored_descriptor_dimension(spec.condition, job),
+          provenance};
+}
+
+// The scored last generation of a finished run, bred into the generation that follows, exactly
+// as Run::advance would have bred it had the job asked for more generations.
+RunState extend_finished(const RunSpec& spec, const JobParams& job, RunState state) {
+  const Condition condition = parse_condition(spec.condition, job.evo.novelty);
+  NextPopulation next = breed(state.population, condition, job.evo.evolution, spec.seed,
+                              state.generation, state.next_id);
+  state.population = std::move(next.individuals);
+  state.next_id = next.next_id;
+  return state;
+}
+
+// Where a run resumes: its newest usable checkpoint (none: it starts over from generation 0).
+struct ResumePoint {
+  RunSpec spec;
+  std::optional<Checkpoint> checkpoint;
+  int checkpoint_generations = 0;  // evolution.generations of the job it was made with
+  bool rebuild_run_file = false;   // neither copy of the run file was usable
+};
+
+ResumePoint find_resume_point(const ExperimentLayout& layout, const RunSpec& spec,
+                              const JobParams& job, std::vector<std::string>& notes) {
+  ResumePoint point{spec, std::nullopt, 0, false};
+  const MirroredRunFile run_file(layout.run_file(spec));
+  int done = 0;
+  try {
+    const std::string repaired = run_file.recover();
+    if (!repaired.empty()) notes.push_back("run " + spec.name() + ": " + repaired);
+    done = run_file.generations_done();
+  } catch (const StoreError& e) {
+    // Its rows cannot be trusted; the run is a pure function of the job, so starting it over
+    // reproduces them (at the cost of the time already spent).
+    notes.push_back("run " + spec.name() + " starts over from generation 0: " + e.what());
+    point.rebuild_run_file = true;
+    return point;
+  }
+  // A checkpoint is usable only when the run file holds every generation before it.
+  CheckpointSearch search = find_newest_checkpoint(layout.checkpoint_directory(spec), done);
+  for (const std::string& w : search.warnings) notes.push_back("run " + spec.name() + ": " + w);
+  if (!search.checkpoint) {
+    if (done > 0 || !search.warnings.empty())
+      notes.push_back("run " + spec.name() +
+                      " has no usable checkpoint and starts over from generation 0");
+    return point;
+  }
+  const Checkpoint& c = *search.checkpoint;
+  if (c.spec.name() != spec.name() || c.spec.index != spec.index)
+    throw StoreError(search.path, "",
+                     "is a checkpoint of run " + c.spec.name() + ", not of " + spec.name());
+  const JobParams made_with = job_from_json(c.job_json, search.path.string() + " (its job)");
+  const std::vector<std::string> differ = differences_but_generations(made_with, job);
+  if (!differ.empty())
+    throw std::runtime_error("cannot resume run " + spec.name() + ": checkpoint " +
+                             search.path.string() +
+                             " was made with other parameters than the experiment's job (the "
+                             "checkpoint's value -> the job's):" +
+                             joined(differ, "  "));
+  if (c.state.generation > job.evo.evolution.generations)
+    throw std::runtime_error("cannot resume run " + spec.name() + " with " + kGenerationsKey +
+                             " = " + std::to_string(job.evo.evolution.generations) +
+                             ": it has already done " + std::to_string(c.state.generation) +
+                             " generations");
+  point.checkpoint = std::move(search.checkpoint);
+  point.checkpoint_generations = made_with.evo.evolution.generations;
+  return point;
+}
+
+// Brings a run's files back to its resume point — the run file truncated to the checkpoint's
+// generation, later checkpoints and trajectories removed — and makes the run.
+Run continue_from(const ExperimentLayout& layout, ResumePoint point, const JobParams& job,
+                  const std::string& job_json, const h5::Provenance& provenance) {
+  const RunSpec& spec = point.spec;
+  const MirroredRunFile run_file(layout.run_file(spec));
+  const std::filesystem::path checkpoints = layout.checkpoint_directory(spec);
+  if (point.rebuild_run_file) run_file.create(run_header(spec, job, job_json, provenance));
+  std::optional<Run> run;
+  if (point.checkpoint) {
+    RunState state = std::move(point.checkpoint->state);
+    // A finished run's checkpoint holds its scored last generation: breed it on.
+    if (state.generation >= point.checkpoint_generations &&
+        state.generation < job.evo.evolution.generations) {
+      state = extend_finished(spec, job, std::move(state));
+      // The checkpoint of this generation now holds its bred population, as in a job that had
+      // asked for more generations from the start.
+      save_checkpoint(checkpoints,
+                      {spec, state, job_json, stored_descriptor_dimension(spec.condition, job),
+                       provenance.program_version},
+                      job.output.checkpoints_kept);
+    }
+    run.emplace(spec, job.evo, std::move(state));
+  } else {
+    run.emplace(spec, job.evo, job.world.input_count());
+  }
+  run_file.truncate(run->generation());
+  remove_checkpoints_after(checkpoints, point.checkpoint ? run->generation() : -1);
+  update_trajectories(layout.trajectory_directory(spec), run->generation(), job, job_json);
+  run_file.replace_job(job_json);
+  if (run->finished()) run_file.finish();
+  return std::move(*run);
+}
+
+// Fans the driver's events out to the store first (so nothing is printed that is not stored),
+// then to the console.
+class StoreThenConsole final : public ExperimentObserver {
+ public:
+  StoreThenConsole(ExperimentObserver& store, ExperimentObserver& console)
+      : store_(store), console_(console) {}
+  void generation_scored(const Run& run, const GenerationStats& stats) override {
+    store_.generation_scored(run, stats);
+    console_.generation_scored(run, stats);
+  }
+  void run_advanced(const Run& run) override {
+    store_.run_advanced(run);
+    console_.run_advanced(run);
+  }
+
+ private:
+  ExperimentObserver& store_;
+  ExperimentObserver& console_;
+};
+
+}  // namespace
+
+std::filesystem::path ExperimentLayout::trajectory_file(const RunSpec& run, int generation) const {
+  char name[32];
+  std::snprintf(name, sizeof name, "gen-%05d.h5", generation);
+  return trajectory_directory(run) / name;
+}
+
+std::filesystem::path default_output_directory(const JobParams& job) {
+  return std::filesystem::path("results") / job.experiment.name;
+}
+
+std::size_t stored_descriptor_dimension(const std::string& condition, const JobParams& job) {
+  // The run knows which descriptor its condition measures; an empty one is enough to ask.
+  const Run probe({0, condition, 1}, job.evo, RunState{});
+  switch (probe.descriptor()) {
+    case Descriptor::nm0:
+      return Descriptors{}.nm0.size();
+    case Descriptor::nm1:
+      return Descriptors{}.nm1.size();
+    case Descriptor::nm2:
+      return static_cast<std::size_t>(kSnapshots) *
+             static_cast<std::size_t>(job.world.descriptors.image_size) *
+             static_cast<std::size_t>(job.world.descriptors.image_size);
+    case Descriptor::none:
+      break;
+  }
+  return 0;
+}
+
+bool trajectory_due(int generation, const JobParams& job) {
+  const int every = job.output.trajectory_every;
+  if (every <= 0) return false;
+  return generation % every == 0 || generation == job.evo.evolution.generations - 1;
+}
+
+std::vector<std::string> job_differences(const JobParams& before, const JobParams& after) {
+  std::map<std::string, std::string> a, b;
+  flatten(job_to_json_value(before), "", a);
+  flatten(job_to_json_value(after), "", b);
+  std::set<std::string> keys;
+  for (const auto& [key, value] : a) keys.insert(key);
+  for (const auto& [key, value] : b) keys.insert(key);
+  std::vector<std::string> differences;
+  for (const std::string& key : keys) {
+    const std::string old_value = a.count(key) ? a[key] : "(none)";
+    const std::string new_value = b.count(key) ? b[key] : "(none)";
+    if (old_value != new_value) differences.push_back(key + ": " + old_value + " -> " + new_value);
+  }
+  return differences;
+}
+
+DirectoryLock::DirectoryLock(const std::filesystem::path& lock_file) {
+  fd_ = ::open(lock_file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0)
+    throw std::runtime_error("cannot create " + lock_file.string() + ": " + std::strerror(errno));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd_);
+    fd_ = -1;
+    throw std::runtime_error(lock_file.parent_path().string() +
+                             " is being written by another benthic process (it holds " +
+                             lock_file.string() + "); wait for it to end or stop it first");
+  }
+}
+
+DirectoryLock::~DirectoryLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing releases the lock
+}
+
+DirectoryLock::DirectoryLock(DirectoryLock&& other) noexcept : fd_(std::exchange(other.fd_, -1)) {}
+
+ExperimentStore::ExperimentStore(ExperimentLayout layout, DirectoryLock lock, JobParams job,
+                                 ExperimentRecord record, std::string program_version)
+    : layout_(std::move(layout)),
+      lock_(std::move(lock)),
+      job_(std::move(job)),
+      record_(std::move(record)),
+      program_version_(std::move(program_version)),
+      last_generation_(record_.runs.size(), std::chrono::steady_clock::now()) {}
+
+ExperimentStore ExperimentStore::create(const std::filesystem::path& directory,
+                                        const JobParams& job, const h5::Provenance& provenance,
+                                        bool force) {
+  ExperimentLayout layout{directory};
+  if (std::filesystem::exists(layout.experiment_file()) && !force)
+    throw std::runtime_error(directory.string() +
+                             " already holds an experiment (experiment.h5): continue it with "
+                             "`benthic resume " +
+                             directory.string() +
+                             "`, or start it over with --force (deleting its results)");
+  std::filesystem::create_directories(directory);
+  DirectoryLock lock(layout.lock_file());
+  for (const char* name : {"experiment.h5", "status.json", "runs", "checkpoints", "trajectories"})
+    std::filesystem::remove_all(directory / name);
+
+  ExperimentRecord record;
+  record.name = job.experiment.name;
+  record.job_json = job_to_json(job);
+  record.generations = job.evo.evolution.generations;
+  record.provenance = provenance;
+  std::filesystem::create_directories(directory / "runs");
+  for (const RunSpec& spec : expand_runs(job.experiment)) {
+    MirroredRunFile(layout.run_file(spec))
+        .create(run_header(spec, job, record.job_json, provenance));
+    record.runs.push_back({spec, ExperimentLayout::run_file_name(spec), RunStatus::running, 0});
+  }
+  // experiment.h5 last: its presence says that the directory holds a whole experiment.
+  write_experiment_file(layout.experiment_file(), record);
+  ExperimentStore store(std::move(layout), std::move(lock), job, std::move(record),
+                        provenance.program_version);
+  store.write_status("running");
+  return store;
+}
+
+ResumedExperiment ExperimentStore::resume(const std::filesystem::path& directory,
+                                          const std::vector<std::string>& overrides,
+                                          const h5::Provenance& provenance) {
+  ExperimentLayout layout{directory};
+  if (!std::filesystem::exists(layout.experiment_file()))
+    throw std::runtime_error(directory.string() +
+                             " holds no experiment (no experiment.h5); start one with `benthic "
+                             "run JOB.toml --out " +
+                             directory.string() + "`");
+  DirectoryLock lock(layout.lock_file());
+  ExperimentRecord record = read_experiment_file(layout.experiment_file());
+  const std::string stored_source = layout.experiment_file().string() + " (its job)";
+  const JobParams stored = job_from_json(record.job_json, stored_source);
+  const JobParams job =
+      overrides.empty() ? stored : parse_job(job_to_toml(stored), stored_source, overrides).params;
+
+  std::vector<std::string> notes;
+  const std::vector<std::string> changed = differences_but_generations(stored, job);
+  if (!changed.empty())
+    throw std::runtime_error("cannot resume " + directory.string() +
+                             " with other parameters than it was started with; resume may "
+                             "change only " +
+                             kGenerationsKey + ". Changed:" + joined(changed, "  "));
+  const int generations = job.evo.evolution.generations;
+  if (generations != stored.evo.evolution.generations)
+    notes.push_back(std::string(kGenerationsKey) + " changes from " +
+                    std::to_string(stored.evo.evolution.generations) + " to " +
+                    std::to_string(generations) + ": every run continues to generation " +
+                    std::to_string(generations - 1));
+
+  const std::vector<RunSpec> specs = expand_runs(job.experiment);
+  if (specs.size() != record.runs.size())
+    throw StoreError(layout.experiment_file(), "/runs",
+                     "damaged: lists " + std::to_string(record.runs.size()) +
+                         " runs where its job has " + std::to_string(specs.size()));
+  record.job_json = job_to_json(job);
+  record.generations = generations;
+
+  // Every run is checked before any file is changed: a refusal leaves the directory as it was
+  // (but for run files repaired from their mirrors, which is always right).
+  std::vector<ResumePoint> points;
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    const RunEntry& entry = record.runs[i];
+    if (entry.spec.name() != specs[i].name() || entry.spec.index != specs[i].index)
+      throw StoreError(layout.experiment_file(), "/runs",
+                       "damaged: run " + std::to_string(i) + " is " + entry.spec.name() +
+                           " where its job has " + specs[i].name());
+    points.push_back(find_resume_point(layout, specs[i], job, notes));
+  }
+  std::vector<Run> runs;
+  for (ResumePoint& point : points) {
+    Run run = continue_from(layout, std::move(point), job, record.job_json, provenance);
+    RunEntry& entry = record.runs.at(run.spec().index);
+    entry.generations_done = run.generation();
+    entry.status = run.finished() ? RunStatus::finished : RunStatus::running;
+    runs.push_back(std::move(run));
+  }
+  write_experiment_file(layout.experiment_file(), record);
+  const bool all_finished =
+      std::all_of(runs.begin(), runs.end(), [](const Run& r) { return r.finished(); });
+  ExperimentStore store(std::move(layout), std::move(lock), job, std::move(record),
+                        provenance.program_version);
+  store.write_status(all_finished ? "finished" : "running");
+  return {std::move(store), job, std::move(runs), std::move(notes), all_finished};
+}
+
+void ExperimentStore::generation_scored(const Run& run, const GenerationStats& stats) {
+  const std::size_t index = run.spec().index;
+  const auto now = std::chrono::steady_clock::now();
+  const double wall = std::chrono::duration<double>(now - last_generation_.at(index)).count();
+  last_generation_[index] = now;
+  MirroredRunFile(layout_.run_file(run.spec()))
+      .append_generation(run.state().population, stats, wall, run.state().archive);
+  if (trajectory_due(stats.generation, job_)) record_trajectory_of_best(run);
+}
+
+void ExperimentStore::record_trajectory_of_best(const Run& run) const {
+  const std::vector<Individual>& population = run.state().population;
+  if (population.empty()) return;
+  // The first of the best survivals: the same individual whatever the evaluation order.
+  const auto best = std::max_element(population.begin(), population.end(),
+                                     [](const Individual& a, const Individual& b) {
+                                       return a.evaluation.survival < b.evaluation.survival;
+                                     });
+  TrajectoryInfo info;
+  info.job_json = record_.job_json;
+  info.genome_json = genome_to_json(best->genome);
+  info.run = run.spec().name();
+  info.generation = run.generation();
+  info.genome = best->id;
+  info.survival = best->evaluation.survival;
+  info.program_version = program_version_;
+  const EvaluationGuards guards = guards_of(job_);
+  record_trajectory(layout_.trajectory_file(run.spec(), run.generation()), job_.world, best->genome,
+                    job_.output.frame_interval, info, {guards.max_steps, guards.wall_seconds});
+}
+
+void ExperimentStore::run_advanced(const Run& run) {
+  const RunSpec& spec = run.spec();
+  save_checkpoint(layout_.checkpoint_directory(spec),
+                  {spec, run.state(), record_.job_json,
+                   stored_descriptor_dimension(spec.condition, job_), program_version_},
+                  job_.output.checkpoints_kept);
+  if (run.finished()) MirroredRunFile(layout_.run_file(spec)).finish();
+  RunEntry& entry = record_.runs.at(spec.index);
+  entry.generations_done = run.generation();
+  entry.status = run.finished() ? RunStatus::finished : RunStatus::running;
+  write_experiment_file(layout_.experiment_file(), record_);
+  write_status("running");
+}
+
+void ExperimentStore::close(bool all_finished) {
+  for (RunEntry& entry : record_.runs)
+    if (entry.status != RunStatus::finished) entry.status = RunStatus::stopped;
+  write_experiment_file(layout_.experiment_file(), record_);
+  write_status(all_finished ? "finished" : "stopped");
+}
+
+void ExperimentStore::write_status(const std::string& state) const {
+  nlohmann::ordered_json runs = nlohmann::ordered_json::array();
+  std::size_t done = 0;
+  for (const RunEntry& entry : record_.runs) {
+    done += entry.status == RunStatus::finished ? 1 : 0;
+    runs.push_back({{"name", entry.spec.name()},
+                    {"condition", entry.spec.condition},
+                    {"seed", entry.spec.seed},
+                    {"status", enum_name(entry.status)},
+                    {"generations_done", entry.generations_done}});
+  }
+  const nlohmann::ordered_json status{{"experiment", record_.name},
+                                      {"state", state},
+                                      {"updated", h5::utc_now()},
+                                      {"generations", record_.generations},
+                                      {"runs_total", record_.runs.size()},
+                                      {"runs_done", done},
+                                      {"runs", runs}};
+  h5::write_file_atomically(layout_.status_file(), status.dump(2) + "\n", h5::Durability::process);
+}
+
+std::string ExperimentStore::summary() const {
+  const std::string dir = layout_.directory.string();
+  std::ostringstream out;
+  out << "results in " << dir << "/:\n"
+      << "  experiment.h5           the job, who ran it, and the table of runs\n"
+      << "  runs/<run>.h5           per generation: populations, genomes, statistics, archive\n"
+      << "  checkpoints/<run>/      the newest " << job_.output.checkpoints_kept
+      << " checkpoint(s) of each run (benthic resume " << dir << ")\n";
+  if (job_.output.trajectory_every > 0)
+    out << "  trajectories/<run>/     replays of best genomes: open the .xmf files in ParaView\n";
+  out << "  status.json             progress\n"
+      << "inspect with `benthic info " << dir << "` (or `benthic info " << dir
+      << "/runs/<run>.h5`); read with h5py as docs/hdf5-schema.md describes";
+  return out.str();
+}
+
+bool evolve_and_store(std::vector<Run> runs, const JobParams& job, ExperimentStore& store,
+                      std::ostream& out, std::ostream& err) {
+  install_stop_signals();
+  auto evaluator = make_evaluator(job, stop_requested, err);
+  ConsoleProgress progress(out, runs.size(), job.evo.evolution.generations);
+  StoreThenConsole observers(store, progress);
+  ExperimentDriver driver(std::move(runs), *evaluator, observers);
+  const bool finished = driver.run(stop_requested);
+  store.close(finished);
+  return finished;
+}
+
+}  // namespace benthic

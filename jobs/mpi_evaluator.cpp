@@ -1,0 +1,131 @@
+#include "jobs/mpi_evaluator.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include "engine/world/descriptors.hpp"
+#include "io/messages.hpp"
+#include "jobs/mpi_session.hpp"
+
+namespace benthic {
+namespace {
+
+// The length of a descriptor as evaluate_genome measures it: novelty needs every descriptor of a
+// run to have it, failed evaluations included.
+std::size_t descriptor_dimension(Descriptor descriptor, const WorldParams& world) {
+  const Descriptors shape;
+  switch (descriptor) {
+    case Descriptor::nm0:
+      return shape.nm0.size();
+    case Descriptor::nm1:
+      return shape.nm1.size();
+    case Descriptor::nm2:
+      return static_cast<std::size_t>(kSnapshots) * world.descriptors.image_size *
+             world.descriptors.image_size;
+    case Descriptor::none:
+      break;
+  }
+  return 0;
+}
+
+}  // namespace
+
+MpiEvaluator::MpiEvaluator(MPI_Comm comm, const JobParams& job,
+                           std::function<bool()> stop_requested, int tasks_per_worker)
+    : comm_(comm),
+      stop_requested_(std::move(stop_requested)),
+      tasks_per_worker_(static_cast<std::size_t>(tasks_per_worker)),
+      world_(job.world) {
+  if (rank_in(comm_) != kMasterRank || size_of(comm_) < 2)
+    throw std::invalid_argument("MpiEvaluator: needs rank 0 of a communicator with workers");
+  if (tasks_per_worker < 1) throw std::invalid_argument("MpiEvaluator: tasks_per_worker < 1");
+  assignments_.resize(static_cast<std::size_t>(size_of(comm_)));
+  const std::string body = encode_job(job);
+  for (int worker = 1; worker < size_of(comm_); ++worker)
+    send_message(comm_, worker, MessageKind::job, body);
+}
+
+MpiEvaluator::~MpiEvaluator() {
+  while (sent_ > 0) {
+    const ReceivedMessage message = *wait_for_message(comm_, MPI_ANY_SOURCE, MessageKind::result);
+    if (!assignments_.at(message.source).empty()) take_oldest(message.source);
+  }
+}
+
+void MpiEvaluator::submit(EvaluationTask task) {
+  queue_.push_back(std::move(task));
+  dispatch();
+}
+
+void MpiEvaluator::dispatch() {
+  const std::size_t workers = static_cast<std::size_t>(worker_count());
+  // Level by level: every worker its first task before any its second.
+  for (std::size_t held = 0; held < tasks_per_worker_; ++held) {
+    for (int worker = 1; worker <= worker_count(); ++worker) {
+      if (queue_.empty() || (held > 0 && queue_.size() < workers)) return;
+      if (assignments_[worker].size() == held) send_next_task(worker);
+    }
+  }
+}
+
+void MpiEvaluator::send_next_task(int worker) {
+  const EvaluationTask& task = queue_.front();
+  send_message(comm_, worker, MessageKind::task, encode_task(task));
+  assignments_[worker].push_back(Assignment{task.run, task.genome_id, task.descriptor});
+  ++sent_;
+  queue_.pop_front();
+}
+
+MpiEvaluator::Assignment MpiEvaluator::take_oldest(int worker) {
+  const Assignment oldest = assignments_[worker].front();
+  assignments_[worker].pop_front();
+  --sent_;
+  return oldest;
+}
+
+std::optional<EvaluationOutcome> MpiEvaluator::next_result() {
+  if (in_flight() == 0) return std::nullopt;
+  for (;;) {
+    const std::optional<ReceivedMessage> message =
+        wait_for_message(comm_, MPI_ANY_SOURCE, MessageKind::result, stop_requested_);
+    if (!message) return std::nullopt;
+    const int worker = message->source;
+    if (assignments_.at(worker).empty()) continue;  // answers nothing we sent: never trusted
+    const Assignment task = take_oldest(worker);
+    dispatch();  // the worker has room again: fill it before decoding and applying this result
+    return outcome_of(worker, task, message->body);
+  }
+}
+
+EvaluationOutcome MpiEvaluator::outcome_of(int worker, const Assignment& task,
+                                           std::string_view body) const {
+  const std::string from = "rank " + std::to_string(worker) + ": ";
+  // The result is named by what was sent, not by what came back.
+  EvaluationOutcome outcome{task.run, task.genome_id, {}};
+  try {
+    const EvaluationOutcome answer = decode_result(body);
+    outcome.evaluation = answer.evaluation;
+    if (!answer.evaluation.failed && (answer.run != task.run || answer.genome_id != task.genome_id))
+      outcome.evaluation = {.failed = true,
+                            .failure_reason = from + "answered for genome " +
+                                              std::to_string(value_of(answer.genome_id)) +
+                                              " of run " + std::to_string(answer.run)};
+  } catch (const MessageError& e) {
+    outcome.evaluation = {.failed = true, .failure_reason = from + e.what()};
+  }
+  Evaluation& evaluation = outcome.evaluation;
+  if (evaluation.failed) {
+    evaluation.survival = 0.0;
+    const std::size_t dimension = descriptor_dimension(task.descriptor, world_);
+    if (evaluation.descriptor.size() != dimension) evaluation.descriptor.assign(dimension, 0.0);
+  }
+  return outcome;
+}
+
+void shut_down_workers(MPI_Comm comm) {
+  const std::string body = encode_shutdown();
+  for (int worker = 1; worker < size_of(comm); ++worker)
+    send_message(comm, worker, MessageKind::shutdown, body);
+}
+
+}  // namespace benthic

@@ -1,0 +1,69 @@
+// This process's MPI: whether it was started by an MPI launcher, the session that initialises
+// and finalises MPI (only main() opens one), and how the farm's messages travel on a
+// communicator — point to point, without ever spinning on a core while waiting (docs/mpi-farm.md).
+#pragma once
+
+#include <mpi.h>
+
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "io/messages.hpp"
+
+namespace benthic {
+
+// True when mpirun / mpiexec / srun started this process (Open MPI's OMPI_COMM_WORLD_SIZE, PMI's
+// PMI_SIZE, PMIx's PMIX_RANK). Without a launcher benthic never touches MPI, so that `benthic
+// validate` and friends start instantly.
+bool launched_by_mpi_launcher();
+
+// MPI_Init_thread on construction, MPI_Finalize on destruction. Only the main thread calls MPI
+// (MPI_THREAD_FUNNELED).
+class MpiSession {
+ public:
+  MpiSession(int& argc, char**& argv);
+  ~MpiSession();
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+
+  // The communicator the farm works on: every process of the launch.
+  MPI_Comm communicator() const { return MPI_COMM_WORLD; }
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+
+ private:
+  int rank_ = 0;
+  int size_ = 1;
+};
+
+// True between a session's MPI_Init_thread and its MPI_Finalize.
+bool mpi_is_active();
+
+// The rank of this process in `comm`, and the number of processes in it.
+int rank_in(MPI_Comm comm);
+int size_of(MPI_Comm comm);
+
+// Rank 0 of the farm's communicator runs the genetic algorithm; every other rank is a worker.
+inline constexpr int kMasterRank = 0;
+
+// A message as received: who sent it, its kind (MPI tag) and its body.
+struct ReceivedMessage {
+  int source = 0;
+  int tag = 0;
+  std::string body;
+};
+
+// Sends `body` as a message of `kind`; returns once the buffer is free again, sleeping (not
+// spinning) while a large message waits for its receiver.
+void send_message(MPI_Comm comm, int destination, MessageKind kind, const std::string& body);
+
+// Waits for the next message from `source` (MPI_ANY_SOURCE: anyone), of `kind` or of any kind,
+// and receives it. It polls with MPI_Iprobe and sleeps between polls (50 us growing to 1 ms), so
+// that a waiting rank leaves the cores to the ranks that compute, even on an oversubscribed
+// node; `give_up()` is asked before every poll, and nullopt returned as soon as it says true.
+std::optional<ReceivedMessage> wait_for_message(
+    MPI_Comm comm, int source, std::optional<MessageKind> kind,
+    const std::function<bool()>& give_up = [] { return false; });
+
+}  // namespace benthic

@@ -1,0 +1,71 @@
+#include "jobs/mpi_worker.hpp"
+
+#include <exception>
+#include <stdexcept>
+
+#include "io/messages.hpp"
+#include "jobs/evaluator_factory.hpp"
+#include "jobs/mpi_session.hpp"
+
+namespace benthic {
+
+std::string WorkerJob::accept_job(std::string_view body) {
+  try {
+    const JobParams job = decode_job(body);
+    world_ = job.world;
+    guards_ = guards_of(job);
+    return "";
+  } catch (const std::exception& e) {
+    world_.reset();
+    missing_job_ = std::string("refused the job: ") + e.what();
+    return missing_job_;
+  }
+}
+
+std::string WorkerJob::answer_task(std::string_view body) const {
+  EvaluationOutcome outcome;
+  auto fail = [&](const std::string& reason) {
+    outcome.evaluation = Evaluation{};
+    outcome.evaluation.failed = true;
+    outcome.evaluation.failure_reason = "rank " + std::to_string(rank_) + ": " + reason;
+  };
+  try {
+    const EvaluationTask task = decode_task(body);
+    outcome.run = task.run;
+    outcome.genome_id = task.genome_id;
+    if (!world_) throw std::runtime_error(missing_job_);
+    outcome.evaluation = evaluate_genome(*world_, task.genome, task.descriptor, guards_);
+  } catch (const std::exception& e) {
+    fail(e.what());
+  } catch (...) {
+    fail("the evaluation threw something that is not a std::exception");
+  }
+  return encode_result(outcome);
+}
+
+void run_worker(MPI_Comm comm, std::ostream& warnings) {
+  const int rank = rank_in(comm);
+  auto warn = [&](const std::string& text) {
+    warnings << "benthic rank " << rank << ": warning: " << text << std::endl;
+  };
+  WorkerJob job(rank);
+  for (;;) {
+    const ReceivedMessage message = *wait_for_message(comm, kMasterRank, std::nullopt);
+    switch (static_cast<MessageKind>(message.tag)) {
+      case MessageKind::job:
+        if (const std::string problem = job.accept_job(message.body); !problem.empty())
+          warn(problem);
+        break;
+      case MessageKind::task:
+        send_message(comm, kMasterRank, MessageKind::result, job.answer_task(message.body));
+        break;
+      case MessageKind::shutdown:
+        return;
+      default:
+        warn("ignored a message of unknown kind " + std::to_string(message.tag));
+        break;
+    }
+  }
+}
+
+}  // namespace benthic

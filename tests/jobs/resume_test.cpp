@@ -1,0 +1,405 @@
+// `benthic resume`: a job killed with SIGKILL at any instant and resumed writes exactly what an
+// uninterrupted job writes (timings, host names and creation times aside); damaged files are
+// reported and the previous checkpoint or the mirror is used; changed parameters are refused.
+// Runs the built executable on a tiny job (2 runs of 6 genomes for 4 generations).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "engine/core/random.hpp"
+#include "io/checkpoint.hpp"
+#include "io/h5/checksum.hpp"
+#include "io/h5/file.hpp"
+#include "io/job_file.hpp"
+#include "io/store_testing.hpp"
+
+namespace benthic {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+constexpr const char* kJob = R"(preset = "paper"
+[experiment]
+name = "tiny"
+conditions = ["nm0", "survival"]
+runs_per_condition = 1
+[evolution]
+population = 6
+generations = 4
+[novelty]
+k = 3
+[world]
+duration = 15.0
+max_cells = 30
+[output]
+trajectory_every = 2
+frame_interval = 50
+checkpoints_kept = 2
+)";
+
+std::string binary() {
+  return std::string(BENTHIC_BINARY_DIR) + "/jobs/benthic";
+}
+
+// The executable started with `args`, its output going to `log`.
+pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::vector<std::string> all{binary()};
+    all.insert(all.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (std::string& a : all) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    if (!freopen(log.c_str(), "w", stdout) || !freopen(log.c_str(), "a", stderr)) _exit(126);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+struct Outcome {
+  int status = -1;  // the exit status, -1 when killed
+  std::string output;
+};
+
+std::string text_of(const fs::path& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+Outcome finish(pid_t pid, const fs::path& log) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text_of(log)};
+}
+
+Outcome run(const std::vector<std::string>& args, const fs::path& log) {
+  return finish(spawn(args, log), log);
+}
+
+// Kills `pid` with SIGKILL once `ready()` holds and `delay` has passed after it. `killed` is false
+// when the process ended by itself first; `status` is then its exit status.
+struct Ending {
+  bool killed = false;
+  int status = -1;
+};
+Ending kill_when(pid_t pid, const std::function<bool()>& ready, std::chrono::milliseconds delay) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  int status = 0;
+  auto ended = [&] { return waitpid(pid, &status, WNOHANG) == pid; };
+  while (!ready()) {
+    if (ended()) return {false, WIFEXITED(status) ? WEXITSTATUS(status) : -1};
+    if (std::chrono::steady_clock::now() > deadline) break;
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  std::this_thread::sleep_for(delay);
+  if (ended()) return {false, WIFEXITED(status) ? WEXITSTATUS(status) : -1};
+  kill(pid, SIGKILL);
+  waitpid(pid, &status, 0);
+  return {true, -1};
+}
+
+bool has_checkpoint(const fs::path& dir) {
+  for (const char* run : {"nm0-1", "survival-1"})
+    if (!list_checkpoints(dir / "checkpoints" / run).empty()) return true;
+  return false;
+}
+
+// What may differ between two runs of a job: timings, host, ranks, creation time, and a
+// checkpoint's checksum (its content holds timings).
+bool timing_or_provenance(const std::string& path) {
+  for (const char* suffix : {"/seconds", "/evaluation_seconds", "/wall_seconds", "@host",
+                             "@created", "@ranks", "@program_version", "/@checksum"})
+    if (path.ends_with(suffix)) return true;
+  return false;
+}
+
+// Every file of an experiment directory but the lock, relative to it.
+std::set<std::string> files_of(const fs::path& dir) {
+  std::set<std::string> files;
+  for (const auto& entry : fs::recursive_directory_iterator(dir))
+    if (entry.is_regular_file() && entry.path().filename() != ".benthic.lock")
+      files.insert(fs::relative(entry.path(), dir).string());
+  return files;
+}
+
+// The differences between two experiment directories, one line each ("" when none).
+std::string differences(const fs::path& a, const fs::path& b) {
+  std::string report;
+  const std::set<std::string> files_a = files_of(a), files_b = files_of(b);
+  if (files_a != files_b) {
+    for (const std::string& f : files_a)
+      if (!files_b.count(f)) report += "only in " + a.string() + ": " + f + "\n";
+    for (const std::string& f : files_b)
+      if (!files_a.count(f)) report += "only in " + b.string() + ": " + f + "\n";
+  }
+  for (const std::string& f : files_a) {
+    if (!files_b.count(f)) continue;
+    if (f.ends_with(".h5")) {
+      const auto da =
+          h5::content_digests(h5::File::open(a / f, h5::Access::read_only), timing_or_provenance);
+      const auto db =
+          h5::content_digests(h5::File::open(b / f, h5::Access::read_only), timing_or_provenance);
+      for (const auto& [path, digest] : da)
+        if (!db.count(path) || db.at(path) != digest) report += f + ": " + path + " differs\n";
+      for (const auto& [path, digest] : db)
+        if (!da.count(path)) report += f + ": " + path + " only in " + b.string() + "\n";
+    } else if (f == "status.json") {
+      auto ja = nlohmann::json::parse(text_of(a / f)), jb = nlohmann::json::parse(text_of(b / f));
+      ja.erase("updated");
+      jb.erase("updated");
+      if (ja != jb) report += f + " differs\n";
+    } else if (text_of(a / f) != text_of(b / f)) {
+      report += f + " differs\n";
+    }
+  }
+  return report;
+}
+
+// The uninterrupted job every test compares with, made once per build of the executable: ctest
+// runs each test in its own process, so the reference lives in the build tree, keyed by the job
+// and the executable it was made by.
+fs::path make_reference(const fs::path& job) {
+  const fs::path exe = binary();
+  const auto stamp = fs::last_write_time(exe).time_since_epoch().count();
+  const std::uint64_t key = hash_combine(
+      hash_combine(mix64(std::hash<std::string>{}(kJob)), static_cast<std::uint64_t>(stamp)),
+      fs::file_size(exe));
+  const fs::path reference =
+      fs::path(BENTHIC_BINARY_DIR) / "tests" / ("resume_reference_" + std::to_string(key));
+  if (fs::exists(reference / "status.json")) return reference;
+  for (const auto& old : fs::directory_iterator(reference.parent_path())) {  // of older builds
+    const std::string name = old.path().filename().string();
+    if (name.starts_with("resume_reference_") && name.find(".making") == std::string::npos)
+      fs::remove_all(old.path());
+  }
+  const fs::path making = reference.string() + ".making." + std::to_string(getpid());
+  fs::remove_all(making);
+  const Outcome made =
+      run({"run", job.string(), "--out", making.string()}, making.string() + ".log");
+  EXPECT_EQ(made.status, 0) << made.output;
+  fs::remove(making.string() + ".log");
+  std::error_code taken;  // another process may have made it meanwhile: then keep theirs
+  fs::rename(making, reference, taken);
+  if (taken) fs::remove_all(making);
+  return reference;
+}
+
+class Resume : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    scratch_ = new test::TempDirectory("Resume_job");
+    std::ofstream(job()) << kJob;
+    reference_ = make_reference(job());
+  }
+  static void TearDownTestSuite() {
+    delete scratch_;
+    scratch_ = nullptr;
+  }
+  static fs::path job() { return *scratch_ / "tiny.toml"; }
+  static fs::path reference_dir() { return reference_; }
+  fs::path dir() const { return here_.path() / "out"; }
+  fs::path log(const std::string& name) const { return here_ / (name + ".log"); }
+  Outcome resume(const std::vector<std::string>& extra = {}) const {
+    std::vector<std::string> args{"resume", dir().string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return run(args, log("resume"));
+  }
+
+  static inline test::TempDirectory* scratch_ = nullptr;
+  static inline fs::path reference_;
+  test::TempDirectory here_;
+};
+
+TEST_F(Resume, KilledAtAnyInstantAndResumedWritesWhatAnUninterruptedJobWrites) {
+  // First kill: as soon as a checkpoint exists.
+  ASSERT_TRUE(kill_when(
+      spawn({"run", job().string(), "--out", dir().string()}, log("run")),
+      [&] { return has_checkpoint(dir()); }, std::chrono::milliseconds(0)))
+      << text_of(log("run"));
+  // Then resumes killed at random instants, until one runs to the end.
+  RandomStream rng(2024, Purpose::test);
+  int kills = 1;
+  std::optional<Outcome> completed;
+  for (int attempt = 0; attempt < 3 && !completed; ++attempt) {
+    const auto delay = std::chrono::milliseconds(20 + rng.below(400));
+    const pid_t pid = spawn({"resume", dir().string()}, log("resume"));
+    const Ending ending = kill_when(
+        pid, [] { return true; }, delay);
+    if (ending.killed)
+      ++kills;
+    else
+      completed = Outcome{ending.status, text_of(log("resume"))};
+  }
+  if (!completed) completed = resume();
+  ASSERT_EQ(completed->status, 0) << completed->output;
+  EXPECT_THAT(completed->output,
+              AllOf(HasSubstr("all 2 runs finished"), HasSubstr("benthic info")));
+  EXPECT_GE(kills, 2);
+  RecordProperty("kills", kills);
+  EXPECT_EQ(differences(reference_dir(), dir()), "") << kills << " kills";
+}
+
+// The most dangerous instant: while a run file is being appended to (its marker file exists).
+TEST_F(Resume, KilledWhileARunFileIsBeingWrittenAndResumedWritesTheSame) {
+  auto writing = [&] {
+    std::error_code error;
+    for (const auto& entry : fs::directory_iterator(dir() / "runs", error))
+      if (entry.path().extension() == ".writing") return true;
+    return false;
+  };
+  int hits = 0;
+  pid_t pid = spawn({"run", job().string(), "--out", dir().string()}, log("run"));
+  for (int attempt = 0; attempt < 6 && hits < 2; ++attempt) {
+    if (attempt > 0) pid = spawn({"resume", dir().string()}, log("resume"));
+    if (!kill_when(pid, writing, std::chrono::milliseconds(0)).killed) break;
+    hits += writing() ? 1 : 0;  // the marker outlived the process: killed inside the append
+  }
+  const Outcome last = resume();
+  ASSERT_EQ(last.status, 0) << last.output;
+  EXPECT_GE(hits, 1) << "no kill landed inside an append";
+  RecordProperty("kills_inside_an_append", hits);
+  EXPECT_EQ(differences(reference_dir(), dir()), "");
+}
+
+TEST_F(Resume, AJobStoppedBySigtermSaysHowToResumeAndResumesToTheSame) {
+  const pid_t pid = spawn({"run", job().string(), "--out", dir().string()}, log("run"));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!has_checkpoint(dir()) && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  kill(pid, SIGTERM);
+  const Outcome stopped = finish(pid, log("run"));
+  if (stopped.status == 0) GTEST_SKIP() << "the job finished before SIGTERM arrived";
+  EXPECT_EQ(stopped.status, 1);
+  EXPECT_THAT(stopped.output, AllOf(HasSubstr("stopped by signal 15"),
+                                    HasSubstr("benthic resume " + dir().string())));
+  const auto status = nlohmann::json::parse(text_of(dir() / "status.json"));
+  EXPECT_EQ(status["state"], "stopped");
+  const Outcome info = run({"info", dir().string()}, log("info"));
+  EXPECT_THAT(info.output, HasSubstr("stopped"));
+  const Outcome resumed = resume();
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  EXPECT_EQ(differences(reference_dir(), dir()), "");
+}
+
+TEST_F(Resume, ExtendingAFinishedJobEqualsRunningItLongerFromTheStart) {
+  const Outcome shorter =
+      run({"run", job().string(), "--out", dir().string(), "--set", "evolution.generations=3"},
+          log("run"));
+  ASSERT_EQ(shorter.status, 0) << shorter.output;
+  const Outcome extended = resume({"--set", "evolution.generations=4"});
+  ASSERT_EQ(extended.status, 0) << extended.output;
+  EXPECT_THAT(extended.output, HasSubstr("evolution.generations changes from 3 to 4"));
+  EXPECT_EQ(differences(reference_dir(), dir()), "");
+}
+
+TEST_F(Resume, AFinishedJobWithNothingMoreToDoSaysSoAndSucceeds) {
+  fs::copy(reference_dir(), dir(), fs::copy_options::recursive);
+  const Outcome again = resume();
+  EXPECT_EQ(again.status, 0);
+  EXPECT_THAT(again.output, AllOf(HasSubstr("is finished"), HasSubstr("evolution.generations")));
+  EXPECT_EQ(differences(reference_dir(), dir()), "");
+}
+
+TEST_F(Resume, OtherParametersThanTheJobOrACheckpointWasMadeWithAreRefusedByName) {
+  fs::copy(reference_dir(), dir(), fs::copy_options::recursive);
+  const Outcome changed = resume({"--set", "evolution.population=7"});
+  EXPECT_EQ(changed.status, 1);
+  EXPECT_THAT(changed.output, HasSubstr("evolution.population: 6 -> 7"));
+
+  // A checkpoint made with another job (here: another world seed) is refused, naming it.
+  const fs::path newest = list_checkpoints(dir() / "checkpoints" / "nm0-1").back().path;
+  Checkpoint checkpoint = read_checkpoint(newest);
+  JobParams other = job_from_json(checkpoint.job_json);
+  other.world.world.seed += 1;
+  checkpoint.job_json = job_to_json(other);
+  write_checkpoint(newest, checkpoint);
+  const Outcome refused = resume();
+  EXPECT_EQ(refused.status, 1);
+  EXPECT_THAT(refused.output,
+              AllOf(HasSubstr(newest.filename().string()), HasSubstr("world.seed: 1001 -> 1000")));
+}
+
+TEST_F(Resume, ADamagedNewestCheckpointIsReportedAndThePreviousOneUsed) {
+  fs::copy(reference_dir(), dir(), fs::copy_options::recursive);
+  const fs::path newest = list_checkpoints(dir() / "checkpoints" / "nm0-1").back().path;
+  test::truncate_file(newest, fs::file_size(newest) / 2);
+  // Make the run unfinished again in the experiment's eyes: resume must redo its last generation.
+  const Outcome resumed = resume();
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  EXPECT_THAT(resumed.output,
+              AllOf(HasSubstr("checkpoint skipped"), HasSubstr(newest.filename().string()),
+                    HasSubstr("damaged"), HasSubstr("run nm0-1 continues at generation 3")));
+  EXPECT_EQ(differences(reference_dir(), dir()), "");
+}
+
+TEST_F(Resume, ARunFileDamagedByAKillIsRestoredFromItsMirror) {
+  ASSERT_TRUE(kill_when(
+      spawn({"run", job().string(), "--out", dir().string()}, log("run")),
+      [&] { return has_checkpoint(dir()); }, std::chrono::milliseconds(0)));
+  const fs::path run_file = dir() / "runs" / "nm0-1.h5";
+  test::truncate_file(run_file, fs::file_size(run_file) / 2);
+  const Outcome resumed = resume();
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  EXPECT_THAT(resumed.output, AllOf(HasSubstr("restored from its mirror"), HasSubstr("nm0-1.h5")));
+  EXPECT_EQ(differences(reference_dir(), dir()), "");
+}
+
+TEST_F(Resume, RunRefusesADirectoryHoldingAnExperimentUnlessForced) {
+  fs::copy(reference_dir(), dir(), fs::copy_options::recursive);
+  const Outcome refused = run({"run", job().string(), "--out", dir().string()}, log("run"));
+  EXPECT_EQ(refused.status, 1);
+  EXPECT_THAT(refused.output,
+              AllOf(HasSubstr("already holds an experiment"),
+                    HasSubstr("benthic resume " + dir().string()), HasSubstr("--force")));
+  const Outcome forced = run({"run", job().string(), "--out", dir().string(), "--force", "--set",
+                              "evolution.generations=1"},
+                             log("run"));
+  ASSERT_EQ(forced.status, 0) << forced.output;
+  EXPECT_FALSE(fs::exists(dir() / "checkpoints" / "nm0-1" / "gen-00004.ckpt.h5"));
+}
+
+TEST_F(Resume, InfoSummarisesAnExperimentAndNamesWhatIsWrongWithAFile) {
+  const Outcome info = run({"info", reference_dir().string()}, log("info"));
+  EXPECT_EQ(info.status, 0) << info.output;
+  EXPECT_THAT(info.output,
+              AllOf(HasSubstr("experiment tiny"), HasSubstr("nm0-1"), HasSubstr("survival-1"),
+                    HasSubstr("finished"), HasSubstr("4/4"), HasSubstr("runs finished: 2 of 2")));
+  const Outcome json = run({"info", reference_dir().string(), "--json"}, log("json"));
+  const auto parsed = nlohmann::json::parse(json.output);
+  EXPECT_EQ(parsed["runs"].size(), 2u);
+  EXPECT_EQ(parsed["runs"][0]["generations_done"], 4);
+  EXPECT_EQ(parsed["runs"][1]["archive_size"], 0);  // the survival condition archives nothing
+
+  fs::copy(reference_dir(), dir(), fs::copy_options::recursive);
+  const fs::path run_file = dir() / "runs" / "nm0-1.h5";
+  test::truncate_file(run_file, fs::file_size(run_file) / 3);
+  const Outcome damaged = run({"info", dir().string()}, log("damaged"));
+  EXPECT_EQ(damaged.status, 1);
+  EXPECT_THAT(damaged.output, AllOf(HasSubstr("DAMAGED"), HasSubstr(run_file.string())));
+  const Outcome damaged_file = run({"info", run_file.string()}, log("damaged_file"));
+  EXPECT_EQ(damaged_file.status, 1);
+  EXPECT_THAT(damaged_file.output, AllOf(HasSubstr(run_file.string()), HasSubstr("damaged")));
+
+  std::ofstream(here_ / "notes.h5") << "text";
+  const Outcome text = run({"info", (here_ / "notes.h5").string()}, log("text"));
+  EXPECT_EQ(text.status, 1);
+  EXPECT_THAT(text.output, HasSubstr("notes.h5: not an HDF5 file"));
+  h5::File::create(here_ / "foreign.h5").close();
+  const Outcome foreign = run({"info", (here_ / "foreign.h5").string()}, log("foreign"));
+  EXPECT_EQ(foreign.status, 1);
+  EXPECT_THAT(foreign.output, HasSubstr("not one of benthic's"));
+}
+
+}  // namespace
+}  // namespace benthic
