@@ -116,8 +116,9 @@ TEST(ContactSearch, CandidateListMissesNoPairWhileCellsGrowDivideAndDie) {
         const Vec3 u = delta / d;
         const double membranes = membrane_distance(i, u, s.cells, s.contacts, adjacency) +
                                  membrane_distance(j, -u, s.cells, s.contacts, adjacency);
-        if (d < s.params.mechanics.contact_tolerance * membranes)
+        if (d < s.params.mechanics.contact_tolerance * membranes) {
           ASSERT_TRUE(in_contact.count({i, j})) << "step " << step << " pair " << i << "," << j;
+        }
       }
   }
   EXPECT_GT(s.cells.size(), 40u);
