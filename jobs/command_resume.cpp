@@ -27,15 +27,17 @@ void add_resume_command(CLI::App& app, const Console& console) {
       "rows a run file holds beyond its checkpoint are removed and computed again, so the "
       "results are those of an uninterrupted job.");
   command->footer(
-      "A damaged checkpoint is reported and the one before it is used. Only "
-      "evolution.generations may be changed (--set evolution.generations=N extends every run); "
-      "any other difference from the stored job or from a checkpoint's is refused, listing the "
-      "keys. A finished experiment with nothing more to do exits with 0.");
+      "A damaged checkpoint is reported and the one before it is used; a run file damaged by a "
+      "kill is restored from its mirror. Only evolution.generations may be changed, and only "
+      "increased (--set evolution.generations=N extends every run); any other difference from "
+      "the stored job or from a checkpoint's is refused, listing the keys. A finished "
+      "experiment with nothing more to do exits with 0.");
   command->add_option("DIR", args->directory, "the experiment's directory (benthic run --out)")
       ->required();
   command
-      ->add_option("--set", args->overrides,
-                   "change the stored job; only evolution.generations=N is accepted")
+      ->add_option(
+          "--set", args->overrides,
+          "change the stored job; only evolution.generations=N (more than before) is accepted")
       ->type_name("evolution.generations=N")
       ->allow_extra_args(false);
   command->callback([args, console] {

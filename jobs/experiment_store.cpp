@@ -40,8 +40,9 @@ void flatten(const nlohmann::ordered_json& value, const std::string& prefix,
   leaves[prefix] = value.dump();
 }
 
-// The only key resume may change: extending (or finishing earlier) a run changes nothing that
-// was already computed.
+// The only key resume may change, and only upwards: extending a run changes nothing that was
+// already computed. (Fewer generations would leave a run's last files unlike those of a job that
+// asked for fewer from the start: its last checkpoint bred, its last trajectory missing.)
 constexpr const char* kGenerationsKey = "evolution.generations";
 
 std::vector<std::string> differences_but_generations(const JobParams& before,
@@ -359,6 +360,11 @@ ResumedExperiment ExperimentStore::resume(const std::filesystem::path& directory
                              "change only " +
                              kGenerationsKey + ". Changed:" + joined(changed, "  "));
   const int generations = job.evo.evolution.generations;
+  if (generations < stored.evo.evolution.generations)
+    throw std::runtime_error("cannot resume " + directory.string() + " with fewer generations (" +
+                             std::to_string(generations) + ") than it was started with (" +
+                             std::to_string(stored.evo.evolution.generations) +
+                             "): " + kGenerationsKey + " may only grow");
   if (generations != stored.evo.evolution.generations)
     notes.push_back(std::string(kGenerationsKey) + " changes from " +
                     std::to_string(stored.evo.evolution.generations) + " to " +

@@ -2,6 +2,7 @@
 //
 //   DIR/experiment.h5                     the job, who made it, the table of runs
 //   DIR/runs/<condition>-<seed>.h5        per generation: population, genomes, statistics, archive
+//                                        (+ .mirror, a second copy while the run is not finished)
 //   DIR/checkpoints/<run>/gen-NNNNN.ckpt.h5   the newest output.checkpoints_kept per run
 //   DIR/trajectories/<run>/gen-NNNNN.h5 + .xmf   the best genome of every
 //                                        output.trajectory_every-th generation and of the last
@@ -9,10 +10,13 @@
 //
 // ExperimentStore observes the ExperimentDriver: a scored generation is appended to its run file
 // (and replayed into a trajectory when due); an advanced run is checkpointed, then experiment.h5
-// and status.json are rewritten. Resuming (ExperimentStore::resume) continues from the newest
-// valid checkpoints and truncates each run file to its checkpoint's generation, so that a job
-// killed at any instant and resumed writes what an uninterrupted job would have written
-// (timings, host names and creation times aside). docs/hdf5-schema.md describes every file.
+// and status.json are rewritten. Resuming (ExperimentStore::resume) repairs run files a kill
+// damaged from their mirrors (MirroredRunFile), continues from the newest valid checkpoints and
+// truncates each run file to its checkpoint's generation, so that a job killed at any instant
+// and resumed writes what an uninterrupted job would have written (timings, host names and
+// creation times aside). A run whose files are beyond repair starts over from generation 0,
+// which reproduces it, since a run is a pure function of its job. docs/hdf5-schema.md describes
+// every file.
 #pragma once
 
 #include <chrono>

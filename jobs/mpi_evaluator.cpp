@@ -5,7 +5,6 @@
 
 #include "engine/world/descriptors.hpp"
 #include "io/messages.hpp"
-#include "jobs/mpi_session.hpp"
 
 namespace benthic {
 namespace {
@@ -35,14 +34,15 @@ MpiEvaluator::MpiEvaluator(MPI_Comm comm, const JobParams& job,
     : comm_(comm),
       stop_requested_(std::move(stop_requested)),
       tasks_per_worker_(static_cast<std::size_t>(tasks_per_worker)),
-      world_(job.world) {
+      world_(job.world),
+      outbox_(comm) {
   if (rank_in(comm_) != kMasterRank || size_of(comm_) < 2)
     throw std::invalid_argument("MpiEvaluator: needs rank 0 of a communicator with workers");
   if (tasks_per_worker < 1) throw std::invalid_argument("MpiEvaluator: tasks_per_worker < 1");
   assignments_.resize(static_cast<std::size_t>(size_of(comm_)));
   const std::string body = encode_job(job);
   for (int worker = 1; worker < size_of(comm_); ++worker)
-    send_message(comm_, worker, MessageKind::job, body);
+    outbox_.post(worker, MessageKind::job, body);
 }
 
 MpiEvaluator::~MpiEvaluator() {
@@ -70,7 +70,7 @@ void MpiEvaluator::dispatch() {
 
 void MpiEvaluator::send_next_task(int worker) {
   const EvaluationTask& task = queue_.front();
-  send_message(comm_, worker, MessageKind::task, encode_task(task));
+  outbox_.post(worker, MessageKind::task, encode_task(task));
   assignments_[worker].push_back(Assignment{task.run, task.genome_id, task.descriptor});
   ++sent_;
   queue_.pop_front();
@@ -93,6 +93,7 @@ std::optional<EvaluationOutcome> MpiEvaluator::next_result() {
     if (assignments_.at(worker).empty()) continue;  // answers nothing we sent: never trusted
     const Assignment task = take_oldest(worker);
     dispatch();  // the worker has room again: fill it before decoding and applying this result
+    outbox_.collect();
     return outcome_of(worker, task, message->body);
   }
 }
@@ -123,9 +124,9 @@ EvaluationOutcome MpiEvaluator::outcome_of(int worker, const Assignment& task,
 }
 
 void shut_down_workers(MPI_Comm comm) {
-  const std::string body = encode_shutdown();
+  Outbox outbox(comm);  // every worker at once; taken by the time it goes out of scope
   for (int worker = 1; worker < size_of(comm); ++worker)
-    send_message(comm, worker, MessageKind::shutdown, body);
+    outbox.post(worker, MessageKind::shutdown, encode_shutdown());
 }
 
 }  // namespace benthic

@@ -18,6 +18,7 @@
 
 #include "evo/evaluator.hpp"
 #include "io/job_params.hpp"
+#include "jobs/mpi_session.hpp"
 
 namespace benthic {
 
@@ -66,6 +67,7 @@ class MpiEvaluator final : public Evaluator {
   std::deque<EvaluationTask> queue_;
   std::vector<std::deque<Assignment>> assignments_;  // by rank, oldest first; rank 0 has none
   std::size_t sent_ = 0;                             // tasks sent, their results not yet in
+  Outbox outbox_;  // the job and the tasks, on their way to the workers
 };
 
 // Tells every worker of `comm` to leave its loop. Called once by main() on rank 0 when its

@@ -61,17 +61,28 @@ int size_of(MPI_Comm comm) {
   return size;
 }
 
-void send_message(MPI_Comm comm, int destination, MessageKind kind, const std::string& body) {
-  MPI_Request request;
-  // MPI_Isend takes a non-const buffer in older MPI bindings; it only reads it.
-  MPI_Isend(const_cast<char*>(body.data()), static_cast<int>(body.size()), MPI_BYTE, destination,
-            static_cast<int>(kind), comm, &request);
+void Outbox::post(int destination, MessageKind kind, std::string body) {
+  Sending& message = sending_.emplace_back(Sending{MPI_REQUEST_NULL, std::move(body)});
+  MPI_Isend(message.body.data(), static_cast<int>(message.body.size()), MPI_BYTE, destination,
+            static_cast<int>(kind), comm_, &message.request);
+}
+
+void Outbox::collect() {
+  std::erase_if(sending_, [](Sending& message) {
+    int taken = 0;
+    MPI_Test(&message.request, &taken, MPI_STATUS_IGNORE);
+    return taken != 0;
+  });
+}
+
+void Outbox::flush() {
   PollPause pause;
-  for (int done = 0;;) {
-    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
-    if (done) return;
-    pause();
-  }
+  for (collect(); !sending_.empty(); collect()) pause();
+}
+
+void send_message(MPI_Comm comm, int destination, MessageKind kind, std::string body) {
+  Outbox outbox(comm);
+  outbox.post(destination, kind, std::move(body));
 }
 
 std::optional<ReceivedMessage> wait_for_message(MPI_Comm comm, int source,

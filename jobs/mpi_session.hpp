@@ -6,6 +6,7 @@
 #include <mpi.h>
 
 #include <functional>
+#include <list>
 #include <optional>
 #include <string>
 
@@ -54,9 +55,37 @@ struct ReceivedMessage {
   std::string body;
 };
 
-// Sends `body` as a message of `kind`; returns once the buffer is free again, sleeping (not
-// spinning) while a large message waits for its receiver.
-void send_message(MPI_Comm comm, int destination, MessageKind kind, const std::string& body);
+// Messages on their way: sent without waiting for their receivers, each body kept until MPI is
+// done with it. A message larger than MPI's eager limit (4 kB for Open MPI's shared memory) is
+// only taken when its receiver looks for it, which a worker does between evaluations: the master
+// posts its tasks here, so that a task for a busy worker never holds up the others.
+class Outbox {
+ public:
+  explicit Outbox(MPI_Comm comm) : comm_(comm) {}
+  // Waits until every message is taken.
+  ~Outbox() { flush(); }
+  Outbox(const Outbox&) = delete;
+  Outbox& operator=(const Outbox&) = delete;
+
+  void post(int destination, MessageKind kind, std::string body);
+  // Forgets the messages that were taken (and lets MPI make progress on the others).
+  void collect();
+  // Waits, sleeping between polls, until every message is taken.
+  void flush();
+  std::size_t pending() const { return sending_.size(); }
+
+ private:
+  struct Sending {
+    MPI_Request request = MPI_REQUEST_NULL;
+    std::string body;  // a list node never moves, so MPI may keep pointing into it
+  };
+  MPI_Comm comm_;
+  std::list<Sending> sending_;
+};
+
+// Sends `body` as a message of `kind`; returns once it is taken, sleeping (not spinning) while a
+// large message waits for its receiver.
+void send_message(MPI_Comm comm, int destination, MessageKind kind, std::string body);
 
 // Waits for the next message from `source` (MPI_ANY_SOURCE: anyone), of `kind` or of any kind,
 // and receives it. It polls with MPI_Iprobe and sleeps between polls (50 us growing to 1 ms), so

@@ -57,6 +57,9 @@ void run_worker(MPI_Comm comm, std::ostream& warnings) {
           warn(problem);
         break;
       case MessageKind::task:
+        // Sent before the next evaluation starts: a large result is taken only when the master
+        // looks for it, and the master, which serves every worker, must never wait for a worker
+        // that is computing.
         send_message(comm, kMasterRank, MessageKind::result, job.answer_task(message.body));
         break;
       case MessageKind::shutdown:

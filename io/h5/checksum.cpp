@@ -1,9 +1,13 @@
 #include "io/h5/checksum.hpp"
 
+#include <algorithm>
+
 #include "io/h5/attribute.hpp"
 
 namespace benthic::h5 {
 namespace {
+
+constexpr std::size_t kBlockValues = 1 << 20;  // values read at a time
 
 template <class T>
 void add_values(Fnv1a& hash, const std::vector<T>& values) {
@@ -64,8 +68,15 @@ void digest_group(const Group& group, const SkipObject& skip,
     const std::vector<hsize_t> shape = dataset.shape();
     hash.add_number(static_cast<std::uint64_t>(shape.size()));
     for (const hsize_t d : shape) hash.add_number(static_cast<std::uint64_t>(d));
-    with_type(dataset, type,
-              [&](auto value) { add_values(hash, dataset.read<decltype(value)>()); });
+    // In blocks of rows, so that a dataset of any size is hashed in bounded memory (the bytes
+    // hashed, and so the checksum, do not depend on the block size).
+    const std::size_t rows = dataset.rows();
+    const std::size_t block =
+        std::max<std::size_t>(1, kBlockValues / std::max<std::size_t>(1, dataset.row_width()));
+    with_type(dataset, type, [&](auto value) {
+      for (std::size_t first = 0; first < rows; first += block)
+        add_values(hash, dataset.read_rows<decltype(value)>(first, std::min(block, rows - first)));
+    });
     digests[path] = hash.value();
     digest_attributes(dataset, skip, digests);
   }

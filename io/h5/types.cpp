@@ -12,10 +12,6 @@ Handle string_type() {
   return type;
 }
 
-}  // namespace benthic::h5
-
-namespace benthic::h5 {
-
 std::string type_name(hid_t type) {
   switch (H5Tget_class(type)) {
     case H5T_INTEGER: {

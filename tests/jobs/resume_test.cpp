@@ -210,6 +210,13 @@ class Resume : public ::testing::Test {
   static fs::path reference_dir() { return reference_; }
   fs::path dir() const { return here_.path() / "out"; }
   fs::path log(const std::string& name) const { return here_ / (name + ".log"); }
+  // Starts `benthic run` and kills it with SIGKILL as soon as a checkpoint exists.
+  bool run_killed_at_first_checkpoint() const {
+    const pid_t pid = spawn({"run", job().string(), "--out", dir().string()}, log("run"));
+    return kill_when(
+               pid, [&] { return has_checkpoint(dir()); }, std::chrono::milliseconds(0))
+        .killed;
+  }
   Outcome resume(const std::vector<std::string>& extra = {}) const {
     std::vector<std::string> args{"resume", dir().string()};
     args.insert(args.end(), extra.begin(), extra.end());
@@ -223,10 +230,7 @@ class Resume : public ::testing::Test {
 
 TEST_F(Resume, KilledAtAnyInstantAndResumedWritesWhatAnUninterruptedJobWrites) {
   // First kill: as soon as a checkpoint exists.
-  ASSERT_TRUE(kill_when(
-      spawn({"run", job().string(), "--out", dir().string()}, log("run")),
-      [&] { return has_checkpoint(dir()); }, std::chrono::milliseconds(0)))
-      << text_of(log("run"));
+  ASSERT_TRUE(run_killed_at_first_checkpoint()) << text_of(log("run"));
   // Then resumes killed at random instants, until one runs to the end.
   RandomStream rng(2024, Purpose::test);
   int kills = 1;
@@ -316,6 +320,9 @@ TEST_F(Resume, OtherParametersThanTheJobOrACheckpointWasMadeWithAreRefusedByName
   const Outcome changed = resume({"--set", "evolution.population=7"});
   EXPECT_EQ(changed.status, 1);
   EXPECT_THAT(changed.output, HasSubstr("evolution.population: 6 -> 7"));
+  const Outcome fewer = resume({"--set", "evolution.generations=3"});
+  EXPECT_EQ(fewer.status, 1);
+  EXPECT_THAT(fewer.output, HasSubstr("may only grow"));
 
   // A checkpoint made with another job (here: another world seed) is refused, naming it.
   const fs::path newest = list_checkpoints(dir() / "checkpoints" / "nm0-1").back().path;
@@ -344,9 +351,7 @@ TEST_F(Resume, ADamagedNewestCheckpointIsReportedAndThePreviousOneUsed) {
 }
 
 TEST_F(Resume, ARunFileDamagedByAKillIsRestoredFromItsMirror) {
-  ASSERT_TRUE(kill_when(
-      spawn({"run", job().string(), "--out", dir().string()}, log("run")),
-      [&] { return has_checkpoint(dir()); }, std::chrono::milliseconds(0)));
+  ASSERT_TRUE(run_killed_at_first_checkpoint()) << text_of(log("run"));
   const fs::path run_file = dir() / "runs" / "nm0-1.h5";
   test::truncate_file(run_file, fs::file_size(run_file) / 2);
   const Outcome resumed = resume();
