@@ -1,15 +1,18 @@
 # The two commands of the README, and a few helpers. Every target installs what is missing first.
 #   make run    install, build, and run the default small experiment (jobs/quickstart.toml)
-#   make test   install, build, and run the everyday test suite (no `slow`/`paraview`/`slurm`/`mpi`
-#               labels: the MPI farm's tests are still being stabilised, run them with make test-mpi)
+#   make test   install (with the test tools: SLURM, ParaView), build, and run the whole default
+#               suite: every test but those labelled `slow` (make test-all runs those too)
 JOBS ?= $(shell nproc)
 BUILD := build/release
 BENTHIC := $(BUILD)/jobs/benthic
 
-.PHONY: deps build run test test-mpi test-all bench format clean
+.PHONY: deps test-deps test-quick build run test test-mpi test-all bench format clean
 
 deps:
 	@./tools/install-deps.sh
+
+test-deps:
+	@./tools/install-deps.sh --test-tools
 
 build: deps
 	@cmake --preset release >/dev/null
@@ -18,13 +21,16 @@ build: deps
 run: build
 	@./tools/quickstart.sh $(BENTHIC)
 
-test: build
-	@ctest --preset release -j $(JOBS) -LE 'slow|paraview|slurm|mpi' -E 'Resume.KilledAtAnyInstant'
+test: test-deps build
+	@ctest --preset release -j $(JOBS) -LE slow
+
+test-quick: build
+	@ctest --preset release -j $(JOBS) -LE 'slow|paraview|slurm|mpi'
 
 test-mpi: build
 	@ctest --preset release -L mpi
 
-test-all: build
+test-all: test-deps build
 	@ctest --preset release -j $(JOBS)
 
 bench: build

@@ -15,10 +15,15 @@ function(benthic_add_test_dir dir lib)
       BENTHIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BENTHIC_BINARY_DIR="${PROJECT_BINARY_DIR}")
     if(name MATCHES "_slow_test$")
       set(labels "${dir};slow")
+    elseif(name MATCHES "_paraview_test$")
+      set(labels "${dir};paraview")
     else()
       set(labels "${dir};unit")
     endif()
-    gtest_discover_tests(${target} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+    # Files named mpi_*_test.cpp only mean something under mpirun: registered below, not here.
+    if(NOT name MATCHES "^mpi_")
+      gtest_discover_tests(${target} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+    endif()
   endforeach()
 endfunction()
 
@@ -26,6 +31,23 @@ benthic_add_test_dir(engine engine)
 benthic_add_test_dir(evo evo)
 benthic_add_test_dir(io io)
 benthic_add_test_dir(jobs jobs)
+# Label `paraview`: a real ParaView reads the trajectories (skipped when it is not installed).
+benthic_add_test_dir(paraview io)
+
+# Tests that run the `benthic` program need it built first.
+get_property(benthic_test_targets DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
+foreach(target ${benthic_test_targets})
+  if(target MATCHES "^jobs_")
+    add_dependencies(${target} benthic)
+  endif()
+endforeach()
+
+# Label `slurm`: the cluster/ scripts on a real single-node SLURM started on this machine
+# (tests/cluster/README.md). Exit status 77 (not root, packages missing) is a skip.
+add_test(NAME cluster_slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh
+                                    $<TARGET_FILE:benthic>)
+set_tests_properties(cluster_slurm PROPERTIES LABELS "cluster;slurm" SKIP_RETURN_CODE 77
+                                              RUN_SERIAL TRUE TIMEOUT 900)
 
 if(BENTHIC_BUILD_BENCHMARKS)
   add_subdirectory(bench)

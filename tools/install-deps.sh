@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Installs, from Debian 12's packages, whatever benthic needs that is not yet installed.
 # Says what it installs; installs nothing when everything is present.
+#   tools/install-deps.sh               what building and running benthic needs
+#   tools/install-deps.sh --test-tools  also what the test suite drives for real: a single-node
+#                                       SLURM (label `slurm`) and ParaView under Xvfb (`paraview`)
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
@@ -13,6 +16,11 @@ packages=(
   libcli11-dev libtoml11-dev nlohmann-json3-dev
   python3-h5py python3-matplotlib python3-scipy python3-numpy
 )
+case "${1:-}" in
+  --test-tools) packages+=(slurmctld slurmd slurm-client munge paraview python3-paraview xvfb xauth) ;;
+  "") ;;
+  *) echo "install-deps: unknown option '$1' (known: --test-tools)" >&2; exit 2 ;;
+esac
 missing=()
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
