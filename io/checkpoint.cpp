@@ -10,6 +10,7 @@
 #include "io/h5/checksum.hpp"
 #include "io/h5/file.hpp"
 #include "io/h5/population_table.hpp"
+#include "io/run_identity.hpp"
 
 namespace benthic {
 namespace {
@@ -38,11 +39,7 @@ void write_checkpoint(const std::filesystem::path& path, const Checkpoint& check
     write_attribute(file, "schema", kCheckpointSchema);
     write_attribute(file, "schema_version", std::int32_t{kCheckpointFormatVersion});
     write_attribute(file, "program_version", checkpoint.program_version);
-    write_attribute(file, "run_index", static_cast<std::uint64_t>(checkpoint.spec.index));
-    write_attribute(file, "condition", checkpoint.spec.condition);
-    write_attribute(file, "seed", checkpoint.spec.seed);
-    write_attribute(file, "descriptor_dimension",
-                    static_cast<std::uint64_t>(checkpoint.descriptor_dimension));
+    write_run_identity(file, {checkpoint.spec, checkpoint.descriptor_dimension});
     write_attribute(file, "generation", std::int32_t{checkpoint.state.generation});
     write_attribute(file, "next_id", value_of(checkpoint.state.next_id));
     file.write_scalar<std::string>("job", checkpoint.job_json);
@@ -69,10 +66,9 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
   }
   Checkpoint checkpoint;
   checkpoint.program_version = read_attribute<std::string>(file, "program_version");
-  checkpoint.spec.index = read_attribute<std::uint64_t>(file, "run_index");
-  checkpoint.spec.condition = read_attribute<std::string>(file, "condition");
-  checkpoint.spec.seed = read_attribute<std::uint64_t>(file, "seed");
-  checkpoint.descriptor_dimension = read_attribute<std::uint64_t>(file, "descriptor_dimension");
+  const RunIdentity identity = read_run_identity(file);
+  checkpoint.spec = identity.spec;
+  checkpoint.descriptor_dimension = identity.descriptor_dimension;
   checkpoint.state.generation = read_attribute<std::int32_t>(file, "generation");
   checkpoint.state.next_id = GenomeId{read_attribute<std::uint64_t>(file, "next_id")};
   checkpoint.job_json = file.read_scalar<std::string>("job");

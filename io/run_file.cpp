@@ -7,6 +7,7 @@
 #include "io/h5/attribute.hpp"
 #include "io/h5/checksum.hpp"
 #include "io/h5/population_table.hpp"
+#include "io/run_identity.hpp"
 
 namespace benthic {
 namespace {
@@ -84,11 +85,7 @@ RunFile RunFile::create(const std::filesystem::path& path, const RunFileHeader& 
   write_attribute(file, "schema", kRunSchema);
   write_attribute(file, "schema_version", std::int32_t{kRunSchemaVersion});
   write_attribute(file, "experiment", header.experiment);
-  write_attribute(file, "run_index", static_cast<std::uint64_t>(header.spec.index));
-  write_attribute(file, "condition", header.spec.condition);
-  write_attribute(file, "seed", header.spec.seed);
-  write_attribute(file, "descriptor_dimension",
-                  static_cast<std::uint64_t>(header.descriptor_dimension));
+  write_run_identity(file, {header.spec, header.descriptor_dimension});
   write_attribute(file, "generations_done", std::int32_t{0});
   h5::write_provenance(file, header.provenance);
   file.write_scalar<std::string>("job", header.job_json);
@@ -110,11 +107,10 @@ RunFile RunFile::open(const std::filesystem::path& path, h5::Access access) {
 
 RunFileHeader RunFile::header() const {
   RunFileHeader header;
-  header.spec.index = read_attribute<std::uint64_t>(file_, "run_index");
-  header.spec.condition = read_attribute<std::string>(file_, "condition");
-  header.spec.seed = read_attribute<std::uint64_t>(file_, "seed");
+  const RunIdentity identity = read_run_identity(file_);
+  header.spec = identity.spec;
+  header.descriptor_dimension = identity.descriptor_dimension;
   header.experiment = read_attribute<std::string>(file_, "experiment");
-  header.descriptor_dimension = read_attribute<std::uint64_t>(file_, "descriptor_dimension");
   header.job_json = file_.read_scalar<std::string>("job");
   header.provenance = h5::read_provenance(file_);
   return header;
