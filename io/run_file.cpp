@@ -236,6 +236,13 @@ std::filesystem::path MirroredRunFile::mirror() const {
   return mirror;
 }
 
+std::filesystem::path MirroredRunFile::readable_copy() const {
+  const bool run_file_changing = std::filesystem::exists(marker_of(path_));
+  const bool mirror_whole =
+      std::filesystem::exists(mirror()) && !std::filesystem::exists(marker_of(mirror()));
+  return run_file_changing && mirror_whole ? mirror() : path_;
+}
+
 void MirroredRunFile::create(const RunFileHeader& header) const {
   std::filesystem::remove(marker_of(path_));
   std::filesystem::remove(marker_of(mirror()));

@@ -99,6 +99,9 @@ class MirroredRunFile {
 
   const std::filesystem::path& path() const { return path_; }
   std::filesystem::path mirror() const;
+  // The copy a reader of a running job should open now: the run file, or the mirror while the
+  // run file is being changed (its marker exists) and the mirror is not.
+  std::filesystem::path readable_copy() const;
 
   // New empty copies.
   void create(const RunFileHeader& header) const;

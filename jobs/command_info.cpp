@@ -99,15 +99,18 @@ Json experiment_json(const std::filesystem::path& directory) {
              {"status", std::string(enum_name(entry.status))},
              {"file", entry.file}};
     finished += entry.status == RunStatus::finished ? 1 : 0;
+    // While a generation is appended the run file is inconsistent for a moment: read the copy
+    // that is whole.
+    const MirroredRunFile copies(directory / entry.file);
     try {
-      const Json stored = run_json(directory / entry.file);
+      const Json stored = run_json(copies.readable_copy());
       run["generations_done"] = stored["generations_done"];
       run["best"] = stored["best"];
       run["archive_size"] = stored["archive_size"];
     } catch (const std::exception& e) {
       std::string error = e.what();
       // A kill in the middle of an append damages at most one of the two copies.
-      if (std::filesystem::exists(directory / (entry.file + ".mirror")))
+      if (std::filesystem::exists(copies.mirror()))
         error += " (`benthic resume` restores it from its mirror)";
       run["error"] = error;
       damaged = true;

@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "io/h5/archive_table.hpp"
 #include "io/h5/attribute.hpp"
 #include "io/h5/checksum.hpp"
@@ -158,6 +160,25 @@ TEST(RunFile, DamagedOrForeignFilesAreReportedByName) {
   h5::File::create(dir / "other.h5").close();
   EXPECT_THAT(test::store_error_of([&] { RunFile::open(dir / "other.h5", h5::Access::read_only); }),
               HasSubstr("not one of benthic's"));
+}
+
+TEST(MirroredRunFile, AReaderIsSentToTheMirrorOnlyWhileTheRunFileIsChangingAndTheMirrorIsNot) {
+  const test::TempDirectory dir;
+  const MirroredRunFile copies(dir / "nm0-42.h5");
+  copies.create(header());
+  const auto marker = [](std::filesystem::path copy) { return copy += ".writing"; };
+  const auto touch = [](const std::filesystem::path& path) { std::ofstream{path}; };
+  EXPECT_EQ(copies.readable_copy(), copies.path());
+  touch(marker(copies.path()));
+  EXPECT_EQ(copies.readable_copy(), copies.mirror());
+  touch(marker(copies.mirror()));
+  EXPECT_EQ(copies.readable_copy(), copies.path()) << "neither is whole: the run file is named";
+  std::filesystem::remove(marker(copies.path()));
+  EXPECT_EQ(copies.readable_copy(), copies.path());
+  copies.finish();
+  EXPECT_FALSE(std::filesystem::exists(copies.mirror()));
+  touch(marker(copies.path()));
+  EXPECT_EQ(copies.readable_copy(), copies.path()) << "no mirror to read";
 }
 
 }  // namespace
