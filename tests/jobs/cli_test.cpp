@@ -115,7 +115,8 @@ TEST(Cli, ValidateCountsTheRunsOfEveryShippedJob) {
   for (const auto& [name, runs] : std::vector<std::pair<std::string, std::string>>{
            {"paper.toml", "40 runs: 4 conditions \u00d7 10 runs_per_condition"},
            {"original-2016.toml", "40 runs: 4 conditions \u00d7 10 runs_per_condition"},
-           {"quickstart.toml", "4 runs: 2 conditions \u00d7 2 runs_per_condition"}}) {
+           {"quickstart.toml", "4 runs: 2 conditions \u00d7 2 runs_per_condition"},
+           {"escape.toml", "2 runs: 2 conditions \u00d7 1 runs_per_condition"}}) {
     const Outcome validate = run({"validate", shipped(name)});
     EXPECT_EQ(validate.status, 0) << validate.err;
     EXPECT_EQ(validate.out, shipped(name) + ": valid (" + runs + ")\n");
