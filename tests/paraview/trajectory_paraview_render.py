@@ -1,8 +1,8 @@
 """Renders the last frame of a benthic trajectory with ParaView, as a user would: the XDMF file
 opened, cells drawn as sphere glyphs of their radius coloured by light, saved as a PNG. Usage:
-    xvfb-run -a pvbatch trajectory_paraview_render.py /absolute/path/gen-NNNNN.xmf OUT.png
+    tests/paraview/with_xvfb.sh pvbatch trajectory_paraview_render.py /absolute/path/gen-NNNNN.xmf OUT.png
 (run by trajectory_paraview_test.cpp). Debian's ParaView has no EGL or OSMesa, so rendering needs
-an X server: xvfb-run gives it one. Exits 1 when no picture was written."""
+an X server: with_xvfb.sh gives it one. Exits 1 when no picture was written."""
 
 import os
 import sys

@@ -61,18 +61,21 @@ TEST(TrajectoryParaview, ParaviewReadsEveryFrameAsStored) {
 
 TEST(TrajectoryParaview, PvbatchRendersTheLastFrameToAPicture) {
   if (!paraview_available() || !xvfb_available())
-    GTEST_SKIP() << "ParaView (pvbatch) or xvfb-run is not installed";
+    GTEST_SKIP() << "ParaView (pvbatch) or Xvfb is not installed";
   const test::TempDirectory dir;
   const std::filesystem::path h5 = record_growing_organism(dir);
   const std::filesystem::path png = std::filesystem::absolute(dir / "organism.png");
 
+  // tests/paraview/with_xvfb.sh gives pvbatch an X server of its own.
   std::ostringstream command;
-  command << "HDF5_USE_FILE_LOCKING=FALSE xvfb-run -a -s \"-screen 0 1280x1024x24\" pvbatch "
-          << BENTHIC_SOURCE_DIR << "/tests/paraview/trajectory_paraview_render.py '"
-          << xdmf_path(h5).string() << "' '" << png.string() << "' > '"
-          << (dir / "render.log").string() << "' 2>&1";
-  ASSERT_EQ(std::system(command.str().c_str()), 0) << text_of(dir / "render.log");
-  ASSERT_TRUE(std::filesystem::exists(png)) << text_of(dir / "render.log");
+  command << "HDF5_USE_FILE_LOCKING=FALSE " << BENTHIC_SOURCE_DIR
+          << "/tests/paraview/with_xvfb.sh pvbatch " << BENTHIC_SOURCE_DIR
+          << "/tests/paraview/trajectory_paraview_render.py '" << xdmf_path(h5).string() << "' '"
+          << png.string() << "' > '" << (dir / "render.log").string() << "' 2>&1";
+  const int status = std::system(command.str().c_str());
+  const std::string logs = text_of(dir / "render.log");
+  ASSERT_EQ(status, 0) << logs;
+  ASSERT_TRUE(std::filesystem::exists(png)) << logs;
   EXPECT_EQ(text_of(png).substr(0, 8), "\x89PNG\r\n\x1a\n");
   // Not a blank picture: the organism's spheres make more than one colour.
   std::ostringstream colours;
