@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/world/descriptors.hpp"
 #include "evo/evo_params.hpp"
 
 namespace benthic {
@@ -15,6 +16,13 @@ enum class Objective { survival, novelty };
 
 // Behaviour descriptors measured during an evaluation (SPEC §7, "Descriptors").
 enum class Descriptor { none, nm0, nm1, nm2 };
+
+// "none", "nm0", "nm1", "nm2".
+std::string_view descriptor_name(Descriptor descriptor);
+
+// The values of `which` out of all the descriptors a simulation measured (empty for none): what
+// a run of that condition stores and compares.
+std::vector<double> descriptor_values(const Descriptors& measured, Descriptor which);
 
 inline constexpr std::array<std::string_view, 4> kConditionNames{"survival", "nm0", "nm1", "nm2"};
 

@@ -5,23 +5,6 @@
 #include "engine/world/simulate.hpp"
 
 namespace benthic {
-namespace {
-
-std::vector<double> descriptor_of(const Descriptors& d, Descriptor which) {
-  switch (which) {
-    case Descriptor::nm0:
-      return {d.nm0.begin(), d.nm0.end()};
-    case Descriptor::nm1:
-      return {d.nm1.begin(), d.nm1.end()};
-    case Descriptor::nm2:
-      return d.nm2;
-    case Descriptor::none:
-      break;
-  }
-  return {};
-}
-
-}  // namespace
 
 Evaluation evaluate_genome(const WorldParams& world, const Genome& genome, Descriptor descriptor,
                            const EvaluationGuards& guards) {
@@ -30,7 +13,7 @@ Evaluation evaluate_genome(const WorldParams& world, const Genome& genome, Descr
     const SimulationResult r =
         simulate(world, genome, nullptr, {guards.max_steps, guards.wall_seconds});
     e.seconds = r.wall_seconds;
-    e.descriptor = descriptor_of(r.descriptors, descriptor);
+    e.descriptor = descriptor_values(r.descriptors, descriptor);
     if (r.failed) {
       e.failed = true;
       e.failure_reason = r.failure;
@@ -48,7 +31,7 @@ Evaluation evaluate_genome(const WorldParams& world, const Genome& genome, Descr
     empty.nm2.assign(
         static_cast<std::size_t>(5 * world.descriptors.image_size * world.descriptors.image_size),
         0.0);
-    e.descriptor = descriptor_of(empty, descriptor);
+    e.descriptor = descriptor_values(empty, descriptor);
   }
   return e;
 }

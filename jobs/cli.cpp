@@ -20,6 +20,7 @@ constexpr AddCommand commands[] = {
     add_resume_command,
     add_info_command,
     add_simulate_command,
+    add_replay_command,
 };
 
 constexpr const char* description =

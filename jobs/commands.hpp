@@ -32,6 +32,7 @@ void add_compare_command(CLI::App& app, const Console& console);
 void add_resume_command(CLI::App& app, const Console& console);
 void add_info_command(CLI::App& app, const Console& console);
 void add_simulate_command(CLI::App& app, const Console& console);
+void add_replay_command(CLI::App& app, const Console& console);
 
 // The job a subcommand works on: the JOB.toml positional and its repeatable --set overrides.
 struct JobArguments {

@@ -500,7 +500,7 @@ bool evolve_and_store(std::vector<Run> runs, const JobParams& job, ExperimentSto
                       std::ostream& out, std::ostream& err) {
   install_stop_signals();
   auto evaluator = make_evaluator(job, stop_requested, err);
-  ConsoleProgress progress(out, runs.size(), job.evo.evolution.generations);
+  ConsoleProgress progress(out, runs, job.evo.evolution.generations);
   StoreThenConsole observers(store, progress);
   ExperimentDriver driver(std::move(runs), *evaluator, observers);
   const bool finished = driver.run(stop_requested);

@@ -46,7 +46,9 @@ std::string WorkerJob::answer_task(std::string_view body) const {
 void run_worker(MPI_Comm comm, std::ostream& warnings) {
   const int rank = rank_in(comm);
   auto warn = [&](const std::string& text) {
-    warnings << "benthic rank " << rank << ": warning: " << text << std::endl;
+    // One write per line, so that lines from several ranks do not interleave.
+    warnings << ("benthic rank " + std::to_string(rank) + ": warning: " + text + "\n")
+             << std::flush;
   };
   WorkerJob job(rank);
   for (;;) {

@@ -1,28 +1,46 @@
 #!/usr/bin/env bash
 # `make run`: the small default experiment (jobs/quickstart.toml) on this machine's cores.
-# Under mpirun when the build has the MPI farm (rank 0 is the master, one worker per core), else
-# in one process. Prints where the results are and how to look at them.
+#
+#   tools/quickstart.sh [BENTHIC [OUT]]      (defaults: build/release/jobs/benthic, results/quickstart)
+#
+# Under mpirun when it is installed: rank 0 is the master, which mostly sleeps, plus one worker
+# per core, so cores + 1 ranks (cluster/benthic-launch.sh adds --oversubscribe and Open MPI's root
+# flags only when they are needed). Without mpirun, every evaluation runs in one process; the
+# results are the same either way (docs/mpi-farm.md). A directory that already holds the
+# experiment is resumed. Ends by saying where the results are and how to look at them.
+#
+#   BENTHIC_RANKS=N   run with N ranks instead of cores + 1 (1: without mpirun)
+#   BENTHIC_MPI=0     run without mpirun
 set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 benthic=${1:-build/release/jobs/benthic}
 out=${2:-results/quickstart}
-cores=$(nproc)
+say() { printf 'quickstart: %s\n' "$*"; }
+
 if [ -e "$out/experiment.h5" ]; then
-  echo "quickstart: $out already holds an experiment; resuming it (delete $out to start afresh)."
-  command=("$benthic" resume "$out")
+  say "$out already holds an experiment; resuming it (delete $out to start afresh)."
+  command=(resume "$out")
 else
-  command=("$benthic" run jobs/quickstart.toml --out "$out")
+  command=(run jobs/quickstart.toml --out "$out")
 fi
-# The MPI farm is opt-in until its tests pass on every machine: BENTHIC_MPI=1 make run.
-if [ "${BENTHIC_MPI:-0}" = 1 ] && command -v mpirun >/dev/null 2>&1; then
-  flags=(-np $((cores + 1)) --oversubscribe)
-  [ "$(id -u)" -eq 0 ] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-  echo "quickstart: mpirun ${flags[*]} ${command[*]}"
-  mpirun "${flags[@]}" "${command[@]}"
+
+ranks=${BENTHIC_RANKS:-$(($(nproc) + 1))}
+[[ "$ranks" =~ ^[1-9][0-9]*$ ]] || { say "error: BENTHIC_RANKS must be a positive integer, not '$ranks'"; exit 2; }
+start=$(date +%s)
+if [ "${BENTHIC_MPI:-1}" != 0 ] && [ "$ranks" -gt 1 ] && command -v mpirun >/dev/null 2>&1; then
+  say "$ranks MPI ranks: the master and $((ranks - 1)) worker(s) (BENTHIC_RANKS=N to change)"
+  "$here/../cluster/benthic-launch.sh" --benthic "$benthic" -n "$ranks" -- "${command[@]}"
 else
-  echo "quickstart: ${command[*]}"
-  "${command[@]}"
+  if [ "${BENTHIC_MPI:-1}" != 0 ] && [ "$ranks" -gt 1 ]; then
+    say "mpirun not found (Debian: apt-get install openmpi-bin): every evaluation in this one process"
+  fi
+  say "$benthic ${command[*]}"
+  "$benthic" "${command[@]}"
 fi
+
 echo
-echo "quickstart: results are in $out"
-echo "  summary:  $benthic info $out"
-echo "  resume:   $benthic resume $out   (after a crash or a stop)"
+say "done in $(($(date +%s) - start)) s; results are in $out"
+echo "  summary:   $benthic info $out"
+echo "  compare:   $benthic compare $out      (the conditions: Figure 1 and Table 2 of the paper)"
+echo "  resume:    $benthic resume $out       (after a crash or a stop)"
+echo "  read:      /usr/bin/python3 with h5py, as docs/hdf5-schema.md describes"

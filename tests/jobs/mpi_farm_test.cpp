@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <iostream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -203,6 +204,73 @@ TEST_F(MpiFarm, AnExceptionInTheWorkerIsAFailedResultWithTheRunsDescriptorDimens
   }
 }
 
+// --- the guards of one evaluation, applied on the workers from the job's [guards] ----------
+
+std::size_t count_failed_with(const Results& results, const std::string& reason) {
+  std::size_t n = 0;
+  for (const auto& [key, e] : results)
+    n += e.failed && e.failure_reason.find(reason) != std::string::npos ? 1 : 0;
+  return n;
+}
+
+TEST_F(MpiFarm, TheJobsStepBudgetFailsLongerEvaluationsWithTheReasonAsSerialDoes) {
+  JobParams job = small_job();
+  job.guards.max_steps = 100;  // generation 0's seeds live far longer
+  const std::vector<EvaluationTask> tasks = first_tasks(job);
+  SerialEvaluator serial(job.world, guards_of(job));
+  MpiEvaluator farm(world(), job, [] { return false; });
+  const Results got = evaluate_all(farm, tasks);
+  ASSERT_EQ(got.size(), tasks.size());
+  EXPECT_EQ(got, evaluate_all(serial, tasks));
+  EXPECT_GT(count_failed_with(got, "step budget of 100 steps exceeded"), 0u);
+  for (const auto& [key, e] : got) {
+    if (e.failed) {
+      EXPECT_EQ(e.survival, 0.0);
+    }
+  }
+}
+
+TEST_F(MpiFarm, TheJobsWallClockBudgetFailsLongerEvaluationsAndLeavesTheOthersExact) {
+  JobParams job = small_job();
+  job.world.world.duration = 200.0;  // a quiescent seed lives 41.7 time units: 6255 steps
+  const std::vector<EvaluationTask> tasks = first_tasks(job);
+  SerialEvaluator unguarded(job.world, guards_of(job));
+  const Results expected = evaluate_all(unguarded, tasks);
+  job.guards.wall_seconds = 0.001;  // the smallest a job file accepts
+  MpiEvaluator farm(world(), job, [] { return false; });
+  const Results got = evaluate_all(farm, tasks);
+  ASSERT_EQ(got.size(), tasks.size());
+  EXPECT_GT(count_failed_with(got, "wall-clock budget of 0.001"), 0u);
+  for (const auto& [key, e] : got) {
+    if (e.failed) {
+      EXPECT_THAT(e.failure_reason, HasSubstr("wall-clock budget"));
+      EXPECT_EQ(e.survival, 0.0);
+      EXPECT_EQ(e.descriptor.size(), expected.at(key).descriptor.size());
+    } else {
+      EXPECT_EQ(e, expected.at(key)) << "genome " << value_of(key.second);
+    }
+  }
+}
+
+TEST_F(MpiFarm, AGenomeWhoseStateTurnsNaNIsAFailedResultNamingTheNumericalError) {
+  const JobParams job = small_job();
+  std::vector<EvaluationTask> tasks = first_tasks(job);
+  EvaluationTask& poisoned = tasks.at(10);  // an nm2 genome: its descriptor's dimension is 5 x D²
+  poisoned.genome.beta = std::numeric_limits<double>::quiet_NaN();
+  SerialEvaluator serial(job.world, guards_of(job));
+  MpiEvaluator farm(world(), job, [] { return false; });
+  const Results got = evaluate_all(farm, tasks);
+  ASSERT_EQ(got.size(), tasks.size());
+  const Evaluation& e = got.at({poisoned.run, poisoned.genome_id});
+  EXPECT_TRUE(e.failed);
+  EXPECT_EQ(e.survival, 0.0);
+  EXPECT_THAT(e.failure_reason, HasSubstr("numerical error"));
+  EXPECT_EQ(e.descriptor.size(), 5u * job.world.descriptors.image_size *
+                                     static_cast<std::size_t>(job.world.descriptors.image_size));
+  EXPECT_EQ(got, evaluate_all(serial, tasks));
+  EXPECT_EQ(count_failed_with(got, ""), 1u);
+}
+
 // Corrupts the genome of every fifth genome id on its way to the farm.
 class CorruptingEvaluator final : public Evaluator {
  public:
@@ -239,6 +307,27 @@ TEST_F(MpiFarm, AJobWithGenomesThatCannotBeSimulatedCompletesWithThemFlaggedFail
     for (const Individual& individual : run.state().population)
       EXPECT_EQ(individual.evaluation.failed, value_of(individual.result_source) % 5 == 0)
           << run.spec().name() << " genome " << value_of(individual.id);
+}
+
+// One bad genome never stops a run: with a step budget most of generation 0 fails, and every run
+// still completes its generations with each failure's reason kept.
+TEST_F(MpiFarm, ARunWhoseEvaluationsFailTheirBudgetGoesOnToItsLastGeneration) {
+  JobParams job = small_job(3);
+  job.guards.max_steps = 300;
+  MpiEvaluator farm(world(), job, [] { return false; });
+  CountFailures failures;
+  ExperimentDriver driver(runs_of(job), farm, failures);
+  ASSERT_TRUE(driver.run());
+  EXPECT_GT(failures.failed, 0u);
+  for (const benthic::Run& run : driver.runs()) {
+    EXPECT_TRUE(run.finished());
+    EXPECT_EQ(run.generation(), 3);
+    for (const Individual& individual : run.state().population) {
+      if (individual.evaluation.failed) {
+        EXPECT_THAT(individual.evaluation.failure_reason, HasSubstr("step budget"));
+      }
+    }
+  }
 }
 
 TEST_F(MpiFarm, AStopGivesUpWaitingAndTheWorkersServeTheNextJob) {

@@ -15,6 +15,7 @@ set -uo pipefail
 mode=$1
 benthic=$2
 mpiexec=$3
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 
 # Open MPI refuses to run as root, and more ranks than cores, unless told.
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
@@ -72,54 +73,62 @@ check_clean() {
   fi
 }
 
-# Compares the HDF5 files of stores (directories) with those of the first: every dataset and
-# attribute, except timings and the host and rank count that made the file. One Python for all.
+# Compares the HDF5 files of stores (directories) with those of the first, by content: every
+# dataset and attribute, timings and the host and rank count that made the file aside
+# (tests/jobs/mpi_compare_stores.py).
 compare_stores() {
-  /usr/bin/python3 - "$@" <<'EOF'
-import pathlib, re, sys
-import h5py, numpy
+  /usr/bin/python3 "$here/mpi_compare_stores.py" "$@"
+}
 
-# Names of what may differ between two runs of one job (a checkpoint's checksum covers its
-# timings and host too).
-circumstantial = re.compile(r"(second|time|elapsed|wall|host|rank|process|date|created|checksum)",
-                            re.IGNORECASE)
+# The comparison must see a change in a variable-length string and in numbers: alters a copy of
+# `store` and expects compare_stores to fail on it.
+check_comparison_catches_changes() {
+  local store=$1 name
+  for name in individuals/failure_reason individuals/survival individuals/descriptor \
+    archive/descriptor statistics/best proteins/id; do
+    rm -rf "$work/altered"
+    cp -r "$store" "$work/altered"
+    /usr/bin/python3 "$here/mpi_compare_stores.py" --alter "$work/altered" "$name" >/dev/null ||
+      fail "could not alter $name"
+    if compare_stores "$store" "$work/altered" >"$work/altered.log" 2>&1; then
+      cat "$work/altered.log" >&2
+      fail "compare_stores missed a change of $name"
+    fi
+    grep -q "$name" "$work/altered.log" || { cat "$work/altered.log" >&2; fail "$name not named"; }
+  done
+  echo "the comparison catches a changed string, survival, descriptor, archive, statistic, protein"
+}
 
-def canonical(value):
-    """A value as comparable text: strings by content, numbers by dtype, shape and bytes."""
-    a = numpy.asarray(value)
-    if a.dtype.kind in "OSU":
-        return repr(a.shape) + repr([x.decode() if isinstance(x, bytes) else str(x)
-                                     for x in a.ravel().tolist()])
-    return a.dtype.str + repr(a.shape) + a.tobytes().hex()
-
-def items(path):
-    found = {}
-    def add_attributes(name, obj):
-        for key, value in obj.attrs.items():
-            if not circumstantial.search(key):
-                found[name + "@" + key] = canonical(value)
-    def visit(name, obj):
-        add_attributes(name, obj)
-        if isinstance(obj, h5py.Dataset) and not circumstantial.search(name.split("/")[-1]):
-            found[name] = canonical(obj[()])
+# A step budget that most evaluations exceed: the job still completes, under mpirun as without,
+# with the same failures and their reasons stored.
+failed_evaluations_are_stored_alike() {
+  local label
+  for label in budget-serial budget-np3; do
+    if [ "$label" = budget-serial ]; then
+      timeout --signal=KILL 300 "$benthic" run "$work/small.toml" --set guards.max_steps=300 \
+        --out "$work/$label" >"$work/$label.log" 2>&1
+    else
+      mpi 3 run "$work/small.toml" --set guards.max_steps=300 --out "$work/$label" \
+        >"$work/$label.log" 2>&1
+    fi || { cat "$work/$label.log" >&2; fail "$label: benthic run failed"; }
+    check_clean "$work/$label.log"
+  done
+  compare_stores "$work/budget-serial" "$work/budget-np3" || fail "failed evaluations differ"
+  /usr/bin/python3 - "$work/budget-np3" <<'EOF' || fail "failures not stored"
+import pathlib, sys
+import h5py
+failed = 0
+for path in sorted((pathlib.Path(sys.argv[1]) / "runs").glob("*.h5")):
     with h5py.File(path, "r") as f:
-        add_attributes("/", f)
-        f.visititems(visit)
-    return found
-
-reference, *others = map(pathlib.Path, sys.argv[1:])
-files = sorted(p.relative_to(reference) for p in reference.rglob("*.h5"))
-failed = False
-for other in others:
-    for file in files:
-        a, b = items(reference / file), items(other / file) if (other / file).exists() else {}
-        differing = sorted(k for k in a.keys() | b.keys() if a.get(k) != b.get(k))
-        if differing:
-            print(f"{other / file} differs from {reference / file}: {', '.join(differing[:20])}")
-            failed = True
-if failed:
-    sys.exit(1)
-print(f"all {len(files)} stored HDF5 files of {reference.name} identical in", *(o.name for o in others))
+        flags = f["individuals/failed"][()]
+        reasons = f["individuals/failure_reason"].asstr()[()]
+        for flag, reason in zip(flags, reasons):
+            if bool(flag) != ("step budget of 300 steps exceeded" in reason):
+                sys.exit(f"{path}: failed={flag} with reason {reason!r}")
+        failed += int(flags.sum())
+if failed == 0:
+    sys.exit("no evaluation failed its step budget")
+print(f"{failed} evaluations failed their step budget, each with its reason, alike with 3 ranks")
 EOF
 }
 
@@ -144,6 +153,11 @@ rank_independence() {
   if $stores; then
     compgen -G "$work/serial/runs/*.h5" >/dev/null || fail "benthic run stored no runs/*.h5"
     compare_stores "$work/serial" "$work/np1" "$work/np2" "$work/np3" || fail "stored files differ"
+    check_status "$work/np3" finished || fail "np3: status.json"
+    grep -q '^== 2/2 runs done, 6/6 generations, .* evaluations/s, .* s left$' "$work/np3.log" ||
+      { cat "$work/np3.log" >&2; fail "np3: no final overall progress line"; }
+    check_comparison_catches_changes "$work/np3"
+    failed_evaluations_are_stored_alike
   fi
   echo "generation lines identical without MPI and with 1, 2 and 3 ranks"
 }
@@ -176,14 +190,84 @@ shutdown_after_every_command() {
   echo "every command ended every rank with the master's status"
 }
 
-# Starts a long job under mpirun -np 3, waits for its first generation, sends `signal` to
-# `target` (mpirun or rank0), and checks that the job stops early and every rank returns.
+# Checks DIR/status.json against experiment.h5: `state` as expected, the runs, their status and
+# generations the same as the table of runs, runs_done the finished ones.
+check_status() {
+  /usr/bin/python3 - "$1" "$2" <<'EOF'
+import json, pathlib, sys
+import h5py
+directory, state = pathlib.Path(sys.argv[1]), sys.argv[2]
+status = json.loads((directory / "status.json").read_text())
+problems = []
+keys = ["experiment", "state", "updated", "generations", "runs_total", "runs_done", "runs"]
+if list(status) != keys:
+    problems.append(f"keys {list(status)}, expected {keys}")
+if status["state"] != state:
+    problems.append(f"state {status['state']!r}, expected {state!r}")
+with h5py.File(directory / "experiment.h5", "r") as f:
+    files = [p.decode() for p in f["runs/file"][()]]
+    done = [int(g) for g in f["runs/generations_done"][()]]
+    generations = int(f.attrs["generations"])
+if status["generations"] != generations or status["runs_total"] != len(files):
+    problems.append(f"generations {status['generations']}, runs_total {status['runs_total']}")
+finished = sum(entry["status"] == "finished" for entry in status["runs"])
+if status["runs_done"] != finished:
+    problems.append(f"runs_done {status['runs_done']} but {finished} runs finished")
+for file, generations_done, entry in zip(files, done, status["runs"]):
+    if file != f"runs/{entry['name']}.h5" or entry["generations_done"] < generations_done - 1:
+        problems.append(f"run {entry} against {file} at {generations_done}")
+    if state == "finished" and (entry["status"] != "finished" or entry["generations_done"] != generations):
+        problems.append(f"run {entry['name']} not finished")
+if problems:
+    print(f"{directory}/status.json:", "; ".join(problems))
+    sys.exit(1)
+EOF
+}
+
+# Checks a stopped store: state `stopped` in status.json and experiment.h5, and every run at its
+# newest checkpoint (generations_done is the generation of that checkpoint, or 0 without one).
+check_stopped_store() {
+  /usr/bin/python3 - "$1" <<'EOF'
+import json, pathlib, sys
+import h5py
+directory = pathlib.Path(sys.argv[1])
+status = json.loads((directory / "status.json").read_text())
+problems = []
+if status["state"] != "stopped":
+    problems.append(f"status.json state {status['state']!r}, expected 'stopped'")
+with h5py.File(directory / "experiment.h5", "r") as f:
+    names = [p.decode().removeprefix("runs/").removesuffix(".h5") for p in f["runs/file"][()]]
+    done = list(f["runs/generations_done"][()])
+    stored = [s.decode() for s in f["runs/status"][()]]
+for name, generations, run_status, entry in zip(names, done, stored, status["runs"]):
+    if run_status != "stopped" or entry["status"] != "stopped":
+        problems.append(f"{name}: status {run_status} / {entry['status']}, expected stopped")
+    if entry["generations_done"] != generations:
+        problems.append(f"{name}: status.json says {entry['generations_done']} generations, "
+                        f"experiment.h5 {generations}")
+    checkpoints = sorted((directory / "checkpoints" / name).glob("gen-*.ckpt.h5"))
+    newest = 0
+    if checkpoints:
+        with h5py.File(checkpoints[-1], "r") as c:
+            newest = int(c.attrs["generation"])
+    if newest != generations:
+        problems.append(f"{name}: newest checkpoint at generation {newest}, {generations} done")
+if problems:
+    print("\n".join(problems))
+    sys.exit(1)
+print(f"{directory.name}: stopped, {len(names)} runs at their checkpoints {done}")
+EOF
+}
+
+# Starts a job under mpirun -np 3, waits for its first generation, sends `signal` to `target`
+# (mpirun or rank0), and checks that the job stops early, every rank returns, every run is
+# checkpointed, the message says how to resume, and that resuming (under mpirun) gives the
+# uninterrupted job's files.
 stop_with() {
   local signal=$1 target=$2
-  write_job "$work/long.toml" 100000
   local log="$work/stop-$signal-$target.log"
-  output_to "stop-$signal-$target"
-  "$mpiexec" -np 3 "$benthic" run "$work/long.toml" "${out[@]}" >"$log" 2>&1 &
+  local dir="$work/stop-$signal-$target"
+  "$mpiexec" -np 3 "$benthic" run "$work/stop.toml" --out "$dir" >"$log" 2>&1 &
   local mpirun_pid=$!
   local waited=0
   until grep -q '^run ' "$log" 2>/dev/null; do
@@ -192,6 +276,7 @@ stop_with() {
     waited=$((waited + 1))
     [ $waited -lt 600 ] || { kill -KILL $mpirun_pid; fail "no generation within 120 s"; }
   done
+  check_status "$dir" running || { kill -KILL $mpirun_pid; fail "status.json while running"; }
   local pid=$mpirun_pid
   if [ "$target" = rank0 ]; then
     local child
@@ -210,18 +295,32 @@ stop_with() {
   wait $mpirun_pid
   local status=$?
   check_clean "$log"
-  grep -qi "stop" "$log" || { cat "$log" >&2; fail "SIG$signal: no stop reported"; }
-  [ "$status" -le 1 ] || { cat "$log" >&2; fail "SIG$signal to $target: status $status"; }
-  echo "SIG$signal to $target stopped the job, every rank returned (status $status)"
+  grep -q "all .* runs finished" "$log" && fail "SIG$signal to $target: the job finished before the stop"
+  grep -q "stopped by signal" "$log" || { cat "$log" >&2; fail "SIG$signal: no stop reported"; }
+  grep -q "benthic resume $dir" "$log" || { cat "$log" >&2; fail "SIG$signal: no resume command"; }
+  [ "$status" -eq 1 ] || { cat "$log" >&2; fail "SIG$signal to $target: status $status, expected 1"; }
+  check_status "$dir" stopped || fail "SIG$signal to $target: status.json"
+  check_stopped_store "$dir" || fail "SIG$signal to $target: the runs are not all checkpointed"
+  mpi 3 resume "$dir" >"$log.resume" 2>&1 || { cat "$log.resume" >&2; fail "resume after SIG$signal failed"; }
+  check_clean "$log.resume"
+  compare_stores "$work/uninterrupted" "$dir" || fail "resumed after SIG$signal to $target: files differ"
+  check_status "$dir" finished || fail "resumed after SIG$signal to $target: status.json"
+  echo "SIG$signal to $target stopped the job, every rank returned (status $status); resumed, identical"
+}
+
+signals() {
+  write_job "$work/stop.toml" 25
+  # The reference: the same job uninterrupted, without MPI.
+  timeout --signal=KILL 300 "$benthic" run "$work/stop.toml" --out "$work/uninterrupted" \
+    >"$work/uninterrupted.log" 2>&1 || { cat "$work/uninterrupted.log" >&2; fail "uninterrupted run failed"; }
+  stop_with USR1 mpirun
+  stop_with TERM rank0
+  stop_with TERM mpirun
 }
 
 case $mode in
   ranks) rank_independence ;;
   shutdown) shutdown_after_every_command ;;
-  signals)
-    stop_with USR1 mpirun
-    stop_with TERM rank0
-    stop_with TERM mpirun
-    ;;
+  signals) signals ;;
   *) fail "unknown mode $mode" ;;
 esac

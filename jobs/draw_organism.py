@@ -1,0 +1,197 @@
+#!/usr/bin/python3
+"""Pictures of an organism from a benthic trajectory file (docs/hdf5-schema.md).
+
+For each chosen time, one PNG with two views of the frame nearest to that time: the side view
+(x-y, y up, the ground y = 0 marked, mud below and water above) and the top view (x-z). Cells are
+drawn as discs of their dynamic radius, coloured by their light or nutrient energy or by their
+state, as in Figure 2 of Disset, Cussat-Blanc and Duthen. Each written file is printed on a line
+"wrote PATH" (`benthic replay --png` reads these lines).
+
+Usage: /usr/bin/python3 jobs/draw_organism.py TRAJECTORY.h5 --out DIR [--times 10,50,100]
+       [--colour light|nutrient|state]
+"""
+
+import argparse
+import os
+import sys
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")  # files only: no display needed
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.collections import PatchCollection  # noqa: E402
+from matplotlib.colors import ListedColormap  # noqa: E402
+from matplotlib.patches import Circle, Patch  # noqa: E402
+
+DEFAULT_PICTURES = 4
+STATE_NAMES = ("quiescent", "growing")
+STATE_COLOURS = ("#4c72b0", "#dd8452")
+MUD = "#c8b48c"
+WATER = "#dcecf8"
+
+
+def parse_args(argv):
+    parser = argparse.ArgumentParser(
+        description=__doc__.split("\n\n")[1],
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog="example: /usr/bin/python3 jobs/draw_organism.py best.h5 --out pictures "
+        "--times 10,50,100 --colour state",
+    )
+    parser.add_argument("trajectory", help="a trajectory file (benthic replay --out, or "
+                        "DIR/trajectories/<run>/gen-NNNNN.h5)")
+    parser.add_argument("--out", required=True, help="the directory of the PNG files (made if "
+                        "missing)")
+    parser.add_argument("--times", help="comma-separated times (default: %d evenly spaced frames, "
+                        "the last one included)" % DEFAULT_PICTURES)
+    parser.add_argument("--colour", choices=("light", "nutrient", "state"), default="light",
+                        help="what the colours show (default: light)")
+    return parser.parse_args(argv)
+
+
+def read_frames(path):
+    """Every frame (step, clock, positions, radii, light, nutrient, state) and the file's info."""
+    with h5py.File(path, "r") as f:
+        if f.attrs.get("schema") != "benthic-trajectory":
+            raise SystemExit("%s: not a benthic trajectory file" % path)
+        info = {k: f.attrs[k] for k in ("run", "generation", "genome_id", "survival")}
+        frames = []
+        for index in range(int(f.attrs["frames"])):
+            g = f["frames/%06d" % index]
+            frames.append({
+                "step": int(g.attrs["step"]),
+                "clock": float(g.attrs["clock"]),
+                "position": np.asarray(g["position"][...]).reshape(-1, 3),
+                "radius": np.asarray(g["radius"][...]),
+                "light": np.asarray(g["light"][...]),
+                "nutrient": np.asarray(g["nutrient"][...]),
+                "state": np.asarray(g["state"][...]),
+            })
+    if not frames:
+        raise SystemExit("%s: the trajectory has no frame" % path)
+    return info, frames
+
+
+def choose(frames, times):
+    """(time, frame) pairs: the frame nearest to each time (the earlier one on ties)."""
+    clocks = np.array([f["clock"] for f in frames])
+    if times is None:
+        picks = np.unique(np.round(np.linspace(0, len(frames) - 1, DEFAULT_PICTURES + 1)[1:]))
+        return [(clocks[int(i)], frames[int(i)]) for i in picks]
+    chosen = []
+    for t in times:
+        i = int(np.argmin(np.abs(clocks - t)))
+        if t > clocks[-1]:
+            print("time %g is after the last frame (t = %g): the last frame is drawn" %
+                  (t, clocks[-1]), file=sys.stderr)
+        chosen.append((t, frames[i]))
+    return chosen
+
+
+def bounds(frames):
+    """One square-ish extent for every picture, the ground always in view."""
+    lo = np.array([np.inf] * 3)
+    hi = -lo
+    for f in frames:
+        if len(f["radius"]):
+            r = f["radius"][:, None]
+            lo = np.minimum(lo, (f["position"] - r).min(axis=0))
+            hi = np.maximum(hi, (f["position"] + r).max(axis=0))
+    if not np.all(np.isfinite(lo)):
+        lo, hi = np.array([-50.0] * 3), np.array([50.0] * 3)
+    lo[1], hi[1] = min(lo[1], 0.0), max(hi[1], 0.0)
+    pad = 0.08 * max(hi - lo) + 5.0
+    return lo - pad, hi + pad
+
+
+def colour_values(frame, colour):
+    return frame[colour].astype(float)
+
+
+def draw_view(ax, frame, axes, depth, colour, norm_range, edge):
+    """Discs of the cells projected on two axes; the nearer cells (larger `depth`) drawn last."""
+    order = np.argsort(frame["position"][:, depth], kind="stable")
+    discs = [Circle((frame["position"][i, axes[0]], frame["position"][i, axes[1]]),
+                    frame["radius"][i]) for i in order]
+    values = colour_values(frame, colour)[order]
+    if colour == "state":
+        cmap, vmin, vmax = ListedColormap(STATE_COLOURS), -0.5, 1.5
+    else:
+        cmap, (vmin, vmax) = plt.get_cmap("viridis"), norm_range
+    collection = PatchCollection(discs, cmap=cmap, alpha=0.9, linewidths=0.6)
+    collection.set_array(values)
+    collection.set_clim(vmin, vmax)
+    collection.set_edgecolor([edge(i) for i in order])
+    ax.add_collection(collection)
+    return collection
+
+
+def draw(frame, time, info, colour, extent, norm_range, path):
+    lo, hi = extent
+    fig, (side, top) = plt.subplots(1, 2, figsize=(12, 6), constrained_layout=True)
+    y_below = frame["position"][:, 1] < 0
+
+    # Side view: x to the right, y up; mud below the ground line, water above.
+    side.axhspan(lo[1], 0, color=MUD, zorder=0)
+    side.axhspan(0, hi[1], color=WATER, zorder=0)
+    side.axhline(0, color="#6b4f2a", linewidth=1.5, zorder=1, label="ground (y = 0)")
+    collection = None
+    if len(frame["radius"]):
+        collection = draw_view(side, frame, (0, 1), 2, colour, norm_range, lambda i: "black")
+        # Top view: x to the right, z up the page; cells in the mud get a brown outline.
+        draw_view(top, frame, (0, 2), 1, colour, norm_range,
+                  lambda i: "#6b4f2a" if y_below[i] else "black")
+    else:
+        for ax in (side, top):
+            ax.text(0.5, 0.5, "no cells", transform=ax.transAxes, ha="center", va="center")
+    side.set(xlim=(lo[0], hi[0]), ylim=(lo[1], hi[1]), xlabel="x", ylabel="y (up)",
+             title="side view (x-y)")
+    top.set(xlim=(lo[0], hi[0]), ylim=(lo[2], hi[2]), xlabel="x", ylabel="z",
+            title="top view (x-z), brown outline: in the mud")
+    for ax in (side, top):
+        ax.set_aspect("equal")
+    side.legend(loc="upper right", fontsize="small")
+
+    if colour == "state":
+        top.legend(handles=[Patch(color=c, label=n) for c, n in zip(STATE_COLOURS, STATE_NAMES)],
+                   loc="upper right", fontsize="small", title="state")
+    elif collection is not None:
+        fig.colorbar(collection, ax=[side, top], shrink=0.8, label=colour + " energy")
+    asked = "" if time is None or time == frame["clock"] else "; asked for t = %g" % time
+    cells = len(frame["radius"])
+    fig.suptitle("run %s, generation %d, genome %d (stored survival %.3f)\n"
+                 "t = %.3f (step %d%s), %d cell%s" %
+                 (info["run"] or "-", info["generation"], info["genome_id"], info["survival"],
+                  frame["clock"], frame["step"], asked, cells, "" if cells == 1 else "s"))
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def main(argv):
+    args = parse_args(argv)
+    times = None
+    if args.times:
+        try:
+            times = [float(t) for t in args.times.split(",") if t.strip()]
+        except ValueError:
+            raise SystemExit("--times: '%s' is not a comma-separated list of numbers" % args.times)
+        if not times:
+            raise SystemExit("--times: no time given")
+    info, frames = read_frames(args.trajectory)
+    chosen = choose(frames, times)
+    drawn = [f for _, f in chosen]
+    extent = bounds(drawn)
+    values = [colour_values(f, args.colour) for f in drawn if len(f["radius"])]
+    top_value = max([float(v.max()) for v in values] + [0.0])
+    norm_range = (0.0, top_value if top_value > 0 else 1.0)  # one scale for every picture
+    os.makedirs(args.out, exist_ok=True)
+    stem = os.path.splitext(os.path.basename(args.trajectory))[0]
+    for time, frame in chosen:
+        path = os.path.join(args.out, "%s-t%010.3f.png" % (stem, time))
+        draw(frame, time if times else None, info, args.colour, extent, norm_range, path)
+        print("wrote " + path)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
