@@ -409,7 +409,7 @@ void add_replay_command(CLI::App& app, const Console& console) {
   command
       ->add_option("--times", args->times,
                    "the times of the pictures, comma-separated (default: four evenly spaced "
-                   "frames, the last one included)")
+                   "frames, up to the last one with cells)")
       ->delimiter(',')
       ->check(CLI::NonNegativeNumber)
       ->type_name("T1,T2,...");

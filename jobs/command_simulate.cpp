@@ -1,5 +1,6 @@
-// `benthic simulate GENOME.json [--job JOB.toml] [--preset NAME] [--set k=v]... [--json]`: one
-// evaluation of one genome, its survival, stop reason and descriptors (SPEC.md §1, §7).
+// `benthic simulate GENOME.json [--job JOB.toml] [--preset NAME] [--set k=v]... [--json]
+// [--record OUT.h5]`: one evaluation of one genome, its survival, stop reason and descriptors
+// (SPEC.md §1, §7), and with --record its trajectory.
 #include <algorithm>
 #include <cstdio>
 #include <memory>
@@ -13,6 +14,7 @@
 #include "engine/world/simulate.hpp"
 #include "io/genome_file.hpp"
 #include "io/job_file.hpp"
+#include "io/trajectory_file.hpp"
 #include "jobs/commands.hpp"
 
 namespace benthic {
@@ -24,6 +26,7 @@ struct SimulateArguments {
   std::string preset;
   std::vector<std::string> overrides;
   bool json = false;
+  std::string record;  // empty: no trajectory
 };
 
 // The world the genome is evaluated in: the job file's, or the defaults of a TOML text that only
@@ -135,7 +138,8 @@ void add_simulate_command(CLI::App& app, const Console& console) {
       "Examples:\n"
       "  benthic simulate tests/data/genomes/small_paper.json\n"
       "  benthic simulate best.json --job jobs/paper.toml --set world.seed=7 --json\n"
-      "  benthic simulate grn_2016.txt --preset original-2016");
+      "  benthic simulate grn_2016.txt --preset original-2016\n"
+      "  benthic simulate best.json --record best.h5 --set output.frame_interval=15");
   auto args = std::make_shared<SimulateArguments>();
   command
       ->add_option("GENOME", args->genome,
@@ -159,19 +163,42 @@ void add_simulate_command(CLI::App& app, const Console& console) {
   command->add_flag("--json", args->json,
                     "print one JSON object instead: the genome, the world (preset, seed, job, "
                     "overrides), the import warnings, the result and the full Nm0, Nm1 and Nm2");
-  // --record OUT.h5 (the trajectory's frames) will be added here, passing a Recorder to simulate.
+  command
+      ->add_option("--record", args->record,
+                   "also write the organism's development to this HDF5 trajectory, a frame every "
+                   "output.frame_interval steps, with an XDMF file beside it for ParaView "
+                   "(docs/hdf5-schema.md, \"Trajectory files\")")
+      ->type_name("OUT.h5");
   command->callback([args, console] {
     const ResolvedJob job = resolve_world(*args);
     const JobParams& p = job.params;
     const LoadedGenome genome = load_genome(args->genome, p.world.grn);
     for (const std::string& warning : genome.warnings)
       console.err << "benthic simulate: warning: " << warning << "\n";
-    const SimulationResult result =
-        simulate(p.world, genome.genome, nullptr, {p.guards.max_steps, p.guards.wall_seconds});
-    if (args->json)
-      console.out << result_json(*args, genome, p, result).dump(2) << "\n";
-    else
+    const SimulationBudget budget{p.guards.max_steps, p.guards.wall_seconds};
+    SimulationResult result;
+    if (args->record.empty()) {
+      result = simulate(p.world, genome.genome, nullptr, budget);
+    } else {
+      // The recorder only reads the world: the result is the same as without it.
+      TrajectoryInfo info;
+      info.job_json = job_to_json(p);
+      info.genome_json = genome_to_json(genome.genome, {{"genome_file", args->genome}});
+      info.program_version = BENTHIC_VERSION;
+      result = record_trajectory(args->record, p.world, genome.genome, p.output.frame_interval,
+                                 info, budget);
+    }
+    if (args->json) {
+      nlohmann::ordered_json j = result_json(*args, genome, p, result);
+      if (!args->record.empty())
+        j["trajectory"] = {{"h5", args->record}, {"xdmf", xdmf_path(args->record).string()}};
+      console.out << j.dump(2) << "\n";
+    } else {
       print_text(console.out, *args, p, result);
+      if (!args->record.empty())
+        console.out << "trajectory  " << args->record
+                    << " (ParaView: " << xdmf_path(args->record).string() << ")\n";
+    }
   });
 }
 

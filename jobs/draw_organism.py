@@ -44,7 +44,7 @@ def parse_args(argv):
     parser.add_argument("--out", required=True, help="the directory of the PNG files (made if "
                         "missing)")
     parser.add_argument("--times", help="comma-separated times (default: %d evenly spaced frames, "
-                        "the last one included)" % DEFAULT_PICTURES)
+                        "up to the last one with cells)" % DEFAULT_PICTURES)
     parser.add_argument("--colour", choices=("light", "nutrient", "state"), default="light",
                         help="what the colours show (default: light)")
     return parser.parse_args(argv)
@@ -77,7 +77,10 @@ def choose(frames, times):
     """(time, frame) pairs: the frame nearest to each time (the earlier one on ties)."""
     clocks = np.array([f["clock"] for f in frames])
     if times is None:
-        picks = np.unique(np.round(np.linspace(0, len(frames) - 1, DEFAULT_PICTURES + 1)[1:]))
+        # Up to the last frame with cells: a dead organism's final frame is empty.
+        living = [i for i, f in enumerate(frames) if len(f["radius"]) > 0]
+        last = living[-1] if living else len(frames) - 1
+        picks = np.unique(np.round(np.linspace(0, last, DEFAULT_PICTURES + 1)[1:]))
         return [(clocks[int(i)], frames[int(i)]) for i in picks]
     chosen = []
     for t in times:

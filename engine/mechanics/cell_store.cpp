@@ -2,18 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "engine/core/compact.hpp"
 
 namespace benthic {
-
-double sphere_volume(double r) {
-  return 4.0 / 3.0 * std::numbers::pi * r * r * r;
-}
-double sphere_area(double r) {
-  return 4.0 * std::numbers::pi * r * r;
-}
 
 std::size_t CellStore::add(CellId cell_id, const Vec3& at, double relative_vol,
                            const WorldParams& params) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <numbers>
 #include <vector>
 
 #include "engine/core/ids.hpp"
@@ -52,8 +53,12 @@ struct CellStore {
   }
 };
 
-// Rest volume and rest area of a cell of rest radius r.
-double sphere_volume(double r);
-double sphere_area(double r);
+// Rest volume and rest area of a cell of rest radius r (inline: used per cell and per contact).
+inline double sphere_volume(double r) {
+  return 4.0 / 3.0 * std::numbers::pi * r * r * r;
+}
+inline double sphere_area(double r) {
+  return 4.0 * std::numbers::pi * r * r;
+}
 
 }  // namespace benthic

@@ -7,10 +7,14 @@ void ContactAdjacency::rebuild(const std::vector<Contact>& contacts, std::size_t
   for (const Contact& c : contacts) ++offset[c.a + 1], ++offset[c.b + 1];
   for (std::size_t i = 0; i < cell_count; ++i) offset[i + 1] += offset[i];
   contact.resize(offset[cell_count]);
+  partner.resize(offset[cell_count]);
   std::vector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
   for (std::uint32_t k = 0; k < contacts.size(); ++k) {
-    contact[fill[contacts[k].a]++] = k;
-    contact[fill[contacts[k].b]++] = k;
+    const std::uint32_t a = contacts[k].a, b = contacts[k].b;
+    partner[fill[a]] = b;
+    contact[fill[a]++] = k;
+    partner[fill[b]] = a;
+    contact[fill[b]++] = k;
   }
 }
 

@@ -33,6 +33,7 @@ struct Contact {
 struct ContactAdjacency {
   std::vector<std::uint32_t> offset;   // size cells + 1
   std::vector<std::uint32_t> contact;  // contact indices, per cell in contact order
+  std::vector<std::uint32_t> partner;  // the other cell of contact[p], for quick lookups
 
   void rebuild(const std::vector<Contact>& contacts, std::size_t cell_count);
   // Contacts of cell i: contact[offset[i]] .. contact[offset[i + 1] - 1].

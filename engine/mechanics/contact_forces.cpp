@@ -78,12 +78,15 @@ void apply_contact_forces(CellStore& cells, std::vector<Contact>& contacts,
     // Anchors move inward as the cells press together, on every contact (alpha = 0 included).
     const Quat& qa = cells.orientation[a];
     const Quat& qb = cells.orientation[b];
-    slide_anchor_onto_plane(qa * c.anchor_dir_a, c.normal, c.plane_a, c.anchor_depth_a, adh);
-    slide_anchor_onto_plane(qb * c.anchor_dir_b, -c.normal, c.plane_b, c.anchor_depth_b, adh);
+    // The anchor directions in world coordinates, rotated once for the slide and the arms.
+    const Vec3 dir_a = qa * c.anchor_dir_a;
+    const Vec3 dir_b = qb * c.anchor_dir_b;
+    slide_anchor_onto_plane(dir_a, c.normal, c.plane_a, c.anchor_depth_a, adh);
+    slide_anchor_onto_plane(dir_b, -c.normal, c.plane_b, c.anchor_depth_b, adh);
 
     // The bond: a zero-rest-length spring-damper between the anchor points.
-    Vec3 arm_a = qa * c.anchor_dir_a * c.anchor_depth_a;
-    Vec3 arm_b = qb * c.anchor_dir_b * c.anchor_depth_b;
+    Vec3 arm_a = dir_a * c.anchor_depth_a;
+    Vec3 arm_b = dir_b * c.anchor_depth_b;
     Vec3 span = (cells.position[b] + arm_b) - (cells.position[a] + arm_a);
     double e = span.norm();
     // A_adh: the disk area as if the centres were (d_a + d_b) apart; taken before any slide.

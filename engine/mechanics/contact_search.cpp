@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
+#include "engine/core/compact.hpp"
 #include "engine/mechanics/contact_forces.hpp"
 #include "engine/mechanics/contact_geometry.hpp"
 
@@ -45,18 +47,22 @@ void ContactSearch::refresh_stale_cells(const CellStore& cells) {
   // Candidates of stale cells are found again: drop their old ones first.
   std::erase_if(candidates_,
                 [&](const auto& pair) { return stale_[pair.first] || stale_[pair.second]; });
+  // A grid of the current positions whose buckets exceed the largest reach tested below
+  // (margins are at most kSkin + kSkin / 2: an up-to-date cell drifted at most kSkin / 2), with
+  // room for rounding, so that every partner within reach lies in the adjacent buckets.
+  const double max_radius = *std::max_element(cells.radius.begin(), cells.radius.end());
+  grid_.rebuild(cells.position, (2.0 * max_radius + 1.5 * kSkin) * 1.01 + 1.0);
   for (std::uint32_t i = 0; i < n; ++i) {
     if (!stale_[i]) continue;
-    for (std::uint32_t j = 0; j < n; ++j) {
-      if (j == i || (stale_[j] && j < i))
-        continue;  // a stale pair is added once, by its lower cell
+    grid_.for_each_near(cells.position[i], [&](std::uint32_t j) {
+      if (j == i || (stale_[j] && j < i)) return;  // a stale pair is added once, by its lower cell
       // Both references are reset to now for a stale pair; an up-to-date partner keeps its own
       // reference, so the margin covers its drift since.
       const double margin = stale_[j] ? kSkin : kSkin + drift_[j];
       const double reach = cells.radius[i] + cells.radius[j] + margin;
       if ((cells.position[j] - cells.position[i]).squaredNorm() < reach * reach)
         candidates_.emplace_back(std::min(i, j), std::max(i, j));
-    }
+    });
   }
   reference_id_.resize(n);
   reference_position_.resize(n);
@@ -67,6 +73,30 @@ void ContactSearch::refresh_stale_cells(const CellStore& cells) {
     reference_position_[i] = cells.position[i];
     reference_radius_[i] = cells.radius[i];
   }
+}
+
+void ContactSearch::remove_cells(const std::vector<std::uint8_t>& keep) {
+  const std::size_t referenced = reference_id_.size();  // the cells of the last search
+  if (referenced == 0 || keep.size() < referenced) {
+    reference_id_.clear();  // not the cells of the last search: the next one rebuilds
+    candidates_.clear();
+    return;
+  }
+  constexpr std::uint32_t kGone = UINT32_MAX;
+  new_index_.resize(referenced);
+  std::uint32_t next = 0;
+  for (std::size_t i = 0; i < referenced; ++i) new_index_[i] = keep[i] ? next++ : kGone;
+  // The renumbering keeps order, so pairs stay (lower, higher); their order in the list does
+  // not matter (new contacts are sorted).
+  std::size_t out = 0;
+  for (const auto& [i, j] : candidates_) {
+    if (new_index_[i] == kGone || new_index_[j] == kGone) continue;
+    candidates_[out++] = {new_index_[i], new_index_[j]};
+  }
+  candidates_.resize(out);
+  compact(reference_id_, keep);
+  compact(reference_position_, keep);
+  compact(reference_radius_, keep);
 }
 
 void ContactSearch::find_new_contacts(const CellStore& cells, std::vector<Contact>& contacts,
@@ -89,7 +119,7 @@ void ContactSearch::find_new_contacts(const CellStore& cells, std::vector<Contac
       stale_[i] = 2.0 * drift_[i] > kSkin;
       stale_count += stale_[i];
     }
-    if (stale_count * 8 > n)
+    if (stale_count * 4 > n)
       rebuild = true;
     else if (stale_count > 0)
       refresh_stale_cells(cells);
@@ -105,15 +135,16 @@ void ContactSearch::find_new_contacts(const CellStore& cells, std::vector<Contac
     const double d2 = delta.squaredNorm();
     if (d2 >= reach * reach) continue;
     bool known = false;
-    for (std::uint32_t p = adjacency_.begin(i); p < adjacency_.end(i) && !known; ++p) {
-      const Contact& c = contacts[adjacency_.contact[p]];
-      known = c.a == j || c.b == j;
-    }
+    for (std::uint32_t p = adjacency_.begin(i); p < adjacency_.end(i) && !known; ++p)
+      known = adjacency_.partner[p] == j;
     if (known) continue;
     const double d = std::sqrt(d2);
     const Vec3 u = d > kCoincidentDistance ? Vec3(delta / d) : Vec3::UnitY();
-    const double membranes = membrane_distance(i, u, cells, contacts, adjacency_) +
-                             membrane_distance(j, -u, cells, contacts, adjacency_);
+    // j's membrane distance is at most R_j, and the test is monotonic in it: when even R_j
+    // cannot make the pair touch, j's planes need not be read.
+    const double membrane_i = membrane_distance(i, u, cells, contacts, adjacency_);
+    if (tolerance > 0 && !(d < tolerance * (membrane_i + cells.radius[j]))) continue;
+    const double membranes = membrane_i + membrane_distance(j, -u, cells, contacts, adjacency_);
     if (d < tolerance * membranes) found_.emplace_back(i, j);
   }
   // Creation order must not depend on the order of the candidates.

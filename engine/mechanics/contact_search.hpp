@@ -22,7 +22,7 @@ double membrane_distance(std::size_t cell, const Vec3& u, const CellStore& cells
 // ("stale", daughters included) gets its candidates found again, against every cell, with a
 // margin that covers the other cell's own drift. Then no pair outside the list can have come
 // within contact distance, so the search is exact. A full rebuild on the grid happens when many
-// cells are stale at once, and after any removal of cells.
+// cells are stale at once, or when the cells changed without `remove_cells` being told.
 class ContactSearch {
  public:
   // Appends, in (a, b) order, a contact for every pair of cells that is not yet in contact, whose
@@ -30,6 +30,11 @@ class ContactSearch {
   // distances along the line of centres.
   void find_new_contacts(const CellStore& cells, std::vector<Contact>& contacts,
                          const WorldParams& params);
+
+  // The cells were compacted with `keep` (one flag per cell, daughters born since the last
+  // search included): the candidate pairs and references follow the survivors, so that deaths
+  // do not force a rebuild.
+  void remove_cells(const std::vector<std::uint8_t>& keep);
 
   // How many times the candidate list was rebuilt from the grid (for benchmarks).
   std::size_t rebuilds() const { return rebuilds_; }
@@ -52,6 +57,7 @@ class ContactSearch {
   std::vector<std::uint8_t> stale_;
   std::vector<double> drift_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> found_;
+  std::vector<std::uint32_t> new_index_;
   std::size_t rebuilds_ = 0;
 };
 

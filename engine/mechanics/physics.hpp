@@ -17,6 +17,9 @@ class Physics {
   // radius stops being finite.
   void step(const WorldParams& params, CellStore& cells, std::vector<Contact>& contacts);
 
+  // The cells were compacted with `keep` (see ContactSearch::remove_cells).
+  void remove_cells(const std::vector<std::uint8_t>& keep) { search_.remove_cells(keep); }
+
   // Only the search for new contacts (e.g. after cells were placed by hand).
   void find_new_contacts(const WorldParams& params, const CellStore& cells,
                          std::vector<Contact>& contacts) {

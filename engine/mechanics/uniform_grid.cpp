@@ -37,12 +37,17 @@ void UniformGrid::rebuild(std::span<const Vec3> positions, double min_bucket) {
   for (std::size_t i = 0; i < n; ++i) sorted_[fill[bucket_[i]]++] = static_cast<std::uint32_t>(i);
 }
 
-std::size_t UniformGrid::bucket_of(const Vec3& p) const {
+std::array<std::int64_t, 3> UniformGrid::coordinates_of(const Vec3& p) const {
   std::array<std::int64_t, 3> c{};
   for (int k = 0; k < 3; ++k)
     c[k] = std::clamp<std::int64_t>(
         static_cast<std::int64_t>(std::floor((p[k] - origin_[k]) * inverse_size_)), 0,
         dims_[k] - 1);
+  return c;
+}
+
+std::size_t UniformGrid::bucket_of(const Vec3& p) const {
+  const std::array<std::int64_t, 3> c = coordinates_of(p);
   return static_cast<std::size_t>((c[2] * dims_[1] + c[1]) * dims_[0] + c[0]);
 }
 

@@ -3,6 +3,7 @@
 // that lies in the same or adjacent buckets.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <span>
@@ -22,7 +23,13 @@ class UniformGrid {
   template <class F>
   void for_each_nearby_pair(F&& visit) const;
 
+  // Calls visit(j) for every cell j in the bucket of `p` and the 26 around it (p itself
+  // included when it is a cell's position): every cell closer to p than the bucket size.
+  template <class F>
+  void for_each_near(const Vec3& p, F&& visit) const;
+
  private:
+  std::array<std::int64_t, 3> coordinates_of(const Vec3& p) const;
   std::size_t bucket_of(const Vec3& p) const;
   Vec3 origin_ = Vec3::Zero();
   double inverse_size_ = 1;
@@ -73,6 +80,22 @@ void UniformGrid::for_each_nearby_pair(F&& visit) const {
             }
         }
       }
+}
+
+template <class F>
+void UniformGrid::for_each_near(const Vec3& p, F&& visit) const {
+  const std::array<std::int64_t, 3> c = coordinates_of(p);
+  const std::int64_t nx = dims_[0], ny = dims_[1], nz = dims_[2];
+  for (std::int64_t z = std::max<std::int64_t>(c[2] - 1, 0); z <= std::min(c[2] + 1, nz - 1); ++z)
+    for (std::int64_t y = std::max<std::int64_t>(c[1] - 1, 0); y <= std::min(c[1] + 1, ny - 1);
+         ++y) {
+      // The three buckets along x are consecutive in sorted_.
+      const std::int64_t row = (z * ny + y) * nx;
+      const std::int64_t x0 = std::max<std::int64_t>(c[0] - 1, 0);
+      const std::int64_t x1 = std::min(c[0] + 1, nx - 1);
+      for (std::uint32_t q = start_[row + x0], e = start_[row + x1 + 1]; q < e; ++q)
+        visit(sorted_[q]);
+    }
 }
 
 }  // namespace benthic

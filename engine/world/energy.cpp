@@ -10,36 +10,112 @@ double darcy_transfer(const EnergyParams& params, double dt, double area, double
          std::max(1.0, params.viscosity * std::max(1.0, length));
 }
 
+namespace {
+
+// Consecutive cells absorb against one list of candidate sources.
+constexpr std::size_t kAbsorbGroup = 32;
+
+// Whether a source may offer nutrient anywhere in the box [lo, hi]: false only when the box lies
+// beyond the source's zero distance with a wide margin (1e-3 relative, against the 1e-9 of the
+// per-cell cutoff), so that every cell in the box fails that cutoff too. Rounding is monotonic,
+// so no cell's squared distance to the source is below the box's.
+bool may_reach(const NutrientSource& s, const Vec3& lo, const Vec3& hi, double reach2,
+               bool reach_exponent_one) {
+  const double rk = s.content / s.initial;  // as the per-cell cutoff computes it
+  if (!(rk > 0)) return true;               // no zero distance to rely on: the exact test decides
+  const double gx = std::max({0.0, lo.x() - s.position.x(), s.position.x() - hi.x()});
+  const double gy = std::max({0.0, lo.y() - s.position.y(), s.position.y() - hi.y()});
+  const double gz = std::max({0.0, lo.z() - s.position.z(), s.position.z() - hi.z()});
+  const double box_d2 = gx * gx + gy * gy + gz * gz;
+  // The squared zero distance: d^2 rk^2 = R^2 (exponent 1) or d^2 rk = R^2 (exponent 2).
+  const double zero_d2 = reach_exponent_one ? reach2 / (rk * rk) : reach2 / rk;
+  return !(box_d2 > zero_d2 * 1.001 + 1.0);  // NaN or infinity: a candidate
+}
+
+}  // namespace
+
 void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiology& bio,
                    std::vector<NutrientSource>& sources) {
+  std::vector<std::uint32_t> candidates;
+  absorb_energy(params, cells, bio, sources, candidates);
+}
+
+void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiology& bio,
+                   std::vector<NutrientSource>& sources, std::vector<std::uint32_t>& candidates) {
   const double dt = params.world.dt;
   const auto& e = params.energy;
   const bool reach_exponent_one = params.nutrient.reach_exponent == 1;
   const double reach2 = params.nutrient.reach * params.nutrient.reach;
-  for (std::size_t i = 0; i < cells.size(); ++i) {
-    const double area = cells.free_area[i];
-    // dp = level - sensed < 0 when the sensed value exceeds the level: the cell gains Q > 0.
-    if (bio.sensed_light[i] > bio.light[i]) {
-      const double dp = std::max(0.0, bio.light[i]) - std::max(0.0, bio.sensed_light[i]);
-      bio.light[i] += darcy_transfer(e, dt, area, dp, e.absorption_length);
+  const double sense_below = params.nutrient.sense_below;
+  // 1 / R_t0^e, as available_nutrient computes it.
+  const double reach_power = reach_exponent_one ? params.nutrient.reach : reach2;
+  const double inverse = 1.0 / reach_power;
+  const std::size_t n = cells.size();
+  for (std::size_t first = 0; first < n; first += kAbsorbGroup) {
+    const std::size_t last = std::min(n, first + kAbsorbGroup);
+    // The candidates of a group: sources that may reach the box of its cells in the mud, with
+    // the contents as the earlier groups left them. Only candidates are drained within the
+    // group, so every other source still offers nothing to any of its cells.
+    Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+    bool any = false;
+    for (std::size_t i = first; i < last; ++i) {
+      const Vec3& at = cells.position[i];
+      if (at.y() > sense_below) continue;
+      lo = any ? Vec3(lo.cwiseMin(at)) : at;
+      hi = any ? Vec3(hi.cwiseMax(at)) : at;
+      any = true;
     }
-    const Vec3& at = cells.position[i];
-    if (at.y() > params.nutrient.sense_below) continue;  // nothing to absorb
-    for (NutrientSource& s : sources) {
-      if (s.content <= 0) continue;
-      // Out of reach: (d / R)^e r >= 1 means the source offers 0. Tested on squares, with a margin
-      // so that the borderline cases still go through the exact formula (the result is the same
-      // bits as without this shortcut, which skips ~98% of the sources for a typical cell).
-      const double rk = s.content / s.initial;
-      const double d2 = (s.position - at).squaredNorm();
-      const double scaled = reach_exponent_one ? d2 * rk * rk : d2 * rk;
-      if (scaled >= reach2 * (1.0 + 1e-9)) continue;
-      const double offered = available_nutrient(params.nutrient, s, at, 1.0);
-      if (offered <= bio.nutrient[i]) continue;
-      const double dp = std::max(0.0, bio.nutrient[i]) - std::max(0.0, offered);
-      const double gained = darcy_transfer(e, dt, area, dp, e.absorption_length);
-      s.content -= gained;
-      bio.nutrient[i] += gained;
+    candidates.clear();
+    if (any) {
+      const bool finite_box = lo.allFinite() && hi.allFinite();
+      for (std::uint32_t k = 0; k < sources.size(); ++k) {
+        const NutrientSource& s = sources[k];
+        if (s.content <= 0) continue;  // skipped by every cell below
+        if (!finite_box || may_reach(s, lo, hi, reach2, reach_exponent_one))
+          candidates.push_back(k);
+      }
+    }
+    for (std::size_t i = first; i < last; ++i) {
+      const double area = cells.free_area[i];
+      // dp = level - sensed < 0 when the sensed value exceeds the level: the cell gains Q > 0.
+      if (bio.sensed_light[i] > bio.light[i]) {
+        const double dp = std::max(0.0, bio.light[i]) - std::max(0.0, bio.sensed_light[i]);
+        bio.light[i] += darcy_transfer(e, dt, area, dp, e.absorption_length);
+      }
+      const Vec3& at = cells.position[i];
+      if (at.y() > sense_below) continue;  // nothing to absorb
+      for (const std::uint32_t k : candidates) {
+        NutrientSource& s = sources[k];
+        if (s.content <= 0) continue;
+        // Out of reach: (d / R)^e r >= 1 means the source offers 0. Tested on squares, with a
+        // margin so that the borderline cases still go through the exact formula (the result is
+        // the same bits as without this shortcut).
+        const double rk = s.content / s.initial;
+        const double d2 = (s.position - at).squaredNorm();
+        const double scaled = reach_exponent_one ? d2 * rk * rk : d2 * rk;
+        if (scaled >= reach2 * (1.0 + 1e-9)) continue;
+        // The offer never exceeds its peak C_t r (at d = 0; rounding is monotonic): a level at
+        // or above the peak takes nothing, whatever the distance.
+        if (inverse > 0 && s.initial > 0 && s.content * rk <= bio.nutrient[i]) continue;
+        // available_nutrient(params.nutrient, s, at, 1.0), inline: `at` is below sense_below,
+        // the content positive, and rk is its ratio.
+        double offered = 0.0;
+        if (s.content > 0 && s.initial > 0) {
+          const double sd2 =
+              nutrient_distance_sq(s.position.x(), s.position.y(), s.position.z(), at);
+          if (reach_exponent_one)
+            offered = nutrient_offer<1>(sd2, s.content, rk, inverse, 1.0);
+          else if (params.nutrient.reach_exponent == 2)
+            offered = nutrient_offer<2>(sd2, s.content, rk, inverse, 1.0);
+          else
+            offered = available_nutrient(params.nutrient, s, at, 1.0);  // throws
+        }
+        if (offered <= bio.nutrient[i]) continue;
+        const double dp = std::max(0.0, bio.nutrient[i]) - std::max(0.0, offered);
+        const double gained = darcy_transfer(e, dt, area, dp, e.absorption_length);
+        s.content -= gained;
+        bio.nutrient[i] += gained;
+      }
     }
   }
 }

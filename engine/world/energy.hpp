@@ -1,6 +1,7 @@
 // Energy (SPEC.md §4): absorption of light and nutrient, Darcy exchange between adhering cells.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "engine/core/world_params.hpp"
@@ -17,6 +18,10 @@ double darcy_transfer(const EnergyParams& params, double dt, double area, double
 
 // Cell by cell in creation order: light while sensed > level, then nutrient from each source in
 // order whose available nutrient at the cell's centre exceeds its level (drained at once).
+// `candidates` is reusable scratch (the sources that may reach a group of cells).
+void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiology& bio,
+                   std::vector<NutrientSource>& sources, std::vector<std::uint32_t>& candidates);
+// The same with its own scratch.
 void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiology& bio,
                    std::vector<NutrientSource>& sources);
 

@@ -27,22 +27,6 @@ double reach_power(double reach, int exponent) {
                               std::to_string(exponent));
 }
 
-// A_s from the squared distance; the single formula behind every nutrient value, so that the
-// per-source and the summed paths agree to the bit.
-template <int kExponent>
-inline double offered(double distance_sq, double content, double ratio, double inverse_reach_power,
-                      double kappa) {
-  const double distance_power = kExponent == 1 ? std::sqrt(distance_sq) : distance_sq;
-  const double reach_term = distance_power * inverse_reach_power * ratio * kappa;
-  const double offer = content * (1.0 - reach_term) * ratio;
-  return offer > 0.0 ? offer : 0.0;  // max(0, offer), written so that it compiles to maxsd
-}
-
-inline double squared_distance(double ax, double ay, double az, const Vec3& b) {
-  const double dx = ax - b.x(), dy = ay - b.y(), dz = az - b.z();
-  return dx * dx + dy * dy + dz * dz;
-}
-
 // Consecutive cells sensed against one list of candidate sources.
 constexpr std::size_t kSenseGroup = 32;
 constexpr double kReachMargin = 1.001;
@@ -107,9 +91,9 @@ double available_nutrient(const NutrientParams& params, const NutrientSource& so
   const double inverse = 1.0 / reach_power(params.reach, params.reach_exponent);
   const double ratio = source.content / source.initial;
   const double d2 =
-      squared_distance(source.position.x(), source.position.y(), source.position.z(), point);
-  return params.reach_exponent == 1 ? offered<1>(d2, source.content, ratio, inverse, kappa)
-                                    : offered<2>(d2, source.content, ratio, inverse, kappa);
+      nutrient_distance_sq(source.position.x(), source.position.y(), source.position.z(), point);
+  return params.reach_exponent == 1 ? nutrient_offer<1>(d2, source.content, ratio, inverse, kappa)
+                                    : nutrient_offer<2>(d2, source.content, ratio, inverse, kappa);
 }
 
 NutrientField::NutrientField(const NutrientParams& params)
@@ -150,17 +134,21 @@ double NutrientField::sum(const Vec3& point, double kappa) const {
   const double inverse = inverse_reach_power_;
   double total = 0.0;
   for (std::size_t i = 0; i < n; ++i)
-    total += offered<kExponent>(squared_distance(x[i], y[i], z[i], point), content[i], ratio[i],
-                                inverse, kappa);
+    total += nutrient_offer<kExponent>(nutrient_distance_sq(x[i], y[i], z[i], point), content[i],
+                                       ratio[i], inverse, kappa);
   return total;
 }
 
 template <int kExponent>
 double NutrientField::sum_candidates(const Vec3& point) const {
   double total = 0.0;
-  for (const std::uint32_t i : candidates_)
-    total += offered<kExponent>(squared_distance(x_[i], y_[i], z_[i], point), content_[i],
-                                ratio_[i], inverse_reach_power_, 1.0);
+  for (const std::uint32_t i : candidates_) {
+    const double d2 = nutrient_distance_sq(x_[i], y_[i], z_[i], point);
+    // Beyond reach_sq the source offers exactly 0, and adding +0 to the sum (never negative)
+    // changes nothing: skip the rest of the formula.
+    if (d2 > reach_sq_[i]) continue;
+    total += nutrient_offer<kExponent>(d2, content_[i], ratio_[i], inverse_reach_power_, 1.0);
+  }
   return total;
 }
 

@@ -9,6 +9,7 @@
 // distance R_t0 / (r kappa)^(1/e) grows (SPEC's formula, the 2016 code's behaviour).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -30,6 +31,24 @@ std::vector<NutrientSource> generate_nutrient_sources(const NutrientParams& para
                                                       std::int64_t seed, const Vec3& seed_position);
 // The same for a world's parameters (world.seed, world.seed_position).
 std::vector<NutrientSource> generate_nutrient_sources(const WorldParams& params);
+
+// A_s from the squared distance: the single formula behind every nutrient value, so that the
+// per-source and the summed paths agree to the bit (inline: absorption calls it per cell and
+// source).
+template <int kExponent>
+inline double nutrient_offer(double distance_sq, double content, double ratio,
+                             double inverse_reach_power, double kappa) {
+  const double distance_power = kExponent == 1 ? std::sqrt(distance_sq) : distance_sq;
+  const double reach_term = distance_power * inverse_reach_power * ratio * kappa;
+  const double offer = content * (1.0 - reach_term) * ratio;
+  return offer > 0.0 ? offer : 0.0;  // max(0, offer), written so that it compiles to maxsd
+}
+
+// The squared distance every nutrient value uses, from a source at (ax, ay, az) to b.
+inline double nutrient_distance_sq(double ax, double ay, double az, const Vec3& b) {
+  const double dx = ax - b.x(), dy = ay - b.y(), dz = az - b.z();
+  return dx * dx + dy * dy + dz * dz;
+}
 
 // A_s(point, kappa) of one source: what absorption reads, source by source (SPEC §4).
 double available_nutrient(const NutrientParams& params, const NutrientSource& source,

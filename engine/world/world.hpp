@@ -73,6 +73,7 @@ class World {
   MorphogenField morphogens_;
   LightScratch light_scratch_;
   ContactAdjacency adjacency_;
+  std::vector<std::uint32_t> absorb_candidates_;
   std::vector<std::size_t> due_;
   std::vector<std::uint8_t> keep_;
 };

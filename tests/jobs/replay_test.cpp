@@ -270,15 +270,19 @@ TEST(Replay, PngDrawsOnePicturePerTime) {
     EXPECT_GT(fs::file_size(png), 1000u) << png;
   }
 
-  // The script on its own: its help, and the default times (the last frame among them).
+  // The script on its own: its help, and the default times (the last frame with cells among
+  // them: a dead organism's last frame is empty).
   EXPECT_EQ(run("/usr/bin/python3 " BENTHIC_SOURCE_DIR "/jobs/draw_organism.py --help").status, 0);
   const Outcome o =
       run("/usr/bin/python3 " BENTHIC_SOURCE_DIR "/jobs/draw_organism.py " + out.string() +
           " --out " + (pictures / "default").string() + " --colour light");
   EXPECT_EQ(o.status, 0) << o.out;
   const Trajectory t = read_trajectory(out);
+  const auto living = std::find_if(t.frames.rbegin(), t.frames.rend(),
+                                   [](const TrajectoryFrame& f) { return !f.radius.empty(); });
+  ASSERT_NE(living, t.frames.rend());
   char last[32];
-  std::snprintf(last, sizeof last, "drawn-t%010.3f.png", t.frames.back().clock);
+  std::snprintf(last, sizeof last, "drawn-t%010.3f.png", living->clock);
   EXPECT_TRUE(fs::exists(pictures / "default" / last)) << o.out;
   EXPECT_GT(std::distance(fs::directory_iterator(pictures / "default"), fs::directory_iterator{}),
             1);

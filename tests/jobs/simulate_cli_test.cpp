@@ -16,6 +16,7 @@
 #include "engine/world/simulate.hpp"
 #include "io/genome_file.hpp"
 #include "io/job_file.hpp"
+#include "io/trajectory_file.hpp"
 
 namespace benthic {
 namespace {
@@ -141,6 +142,36 @@ TEST(SimulateCli, JsonHoldsTheWholeResultOfADirectSimulation) {
   EXPECT_TRUE(j.at("job").is_null());
   EXPECT_EQ(j.at("descriptors").at("nm2").size(), 5u * 20 * 20);
   EXPECT_GT(j.at("wall_seconds").get<double>(), 0.0);
+}
+
+TEST(SimulateCli, RecordWritesTheTrajectoryOfTheSameEvaluation) {
+  const std::string genome = sample("grower_hundred.json");
+  const Direct expected = direct(genome, parse_job("", "test", {"output.frame_interval=100"}));
+  const TempFile h5(".h5");
+  const Outcome o =
+      simulate_binary(genome + " --json --set output.frame_interval=100 --record " + h5.path());
+  ASSERT_EQ(o.status, 0) << o.err;
+  const nlohmann::json j = parsed(o);
+  expect_json_matches(j, expected.result);  // recording does not change the evaluation
+  EXPECT_EQ(j.at("trajectory").at("xdmf").get<std::string>(), xdmf_path(h5.path()).string());
+  const Trajectory t = read_trajectory(h5.path());
+  EXPECT_EQ(t.interval, 100);
+  ASSERT_FALSE(t.frames.empty());
+  // A frame every 100 steps from step 0, and the last step's.
+  for (std::size_t f = 0; f + 1 < t.frames.size(); ++f)
+    EXPECT_EQ(t.frames[f].step, static_cast<int>(100 * f));
+  EXPECT_EQ(t.frames.back().step, expected.result.steps);
+  EXPECT_EQ(t.frames.size(), static_cast<std::size_t>((expected.result.steps + 99) / 100 + 1));
+  std::size_t largest = 0;
+  for (const TrajectoryFrame& frame : t.frames) largest = std::max(largest, frame.radius.size());
+  EXPECT_LE(largest, static_cast<std::size_t>(expected.result.max_cells));
+  EXPECT_GT(largest, 1u);
+  EXPECT_TRUE(std::filesystem::exists(xdmf_path(h5.path())));
+  std::filesystem::remove(xdmf_path(h5.path()));
+
+  const Outcome text = simulate_binary(genome + " --record " + h5.path());
+  EXPECT_THAT(text.out, HasSubstr("trajectory  " + h5.path()));
+  std::filesystem::remove(xdmf_path(h5.path()));
 }
 
 TEST(SimulateCli, JobFileAndOverridesChooseTheWorld) {
