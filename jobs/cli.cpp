@@ -12,15 +12,9 @@ namespace {
 
 // The subcommands, in the order --help lists them.
 constexpr AddCommand commands[] = {
-    add_validate_command,
-    add_job_command,
-    add_reference_command,
-    add_run_command,
-    add_compare_command,
-    add_resume_command,
-    add_info_command,
-    add_simulate_command,
-    add_replay_command,
+    add_validate_command, add_job_command,      add_reference_command,
+    add_run_command,      add_compare_command,  add_resume_command,
+    add_info_command,     add_simulate_command, add_replay_command,
 };
 
 constexpr const char* description =
@@ -34,7 +28,12 @@ constexpr const char* footer =
     "Examples:\n"
     "  benthic validate jobs/quickstart.toml\n"
     "  benthic job jobs/paper.toml --set evolution.population=50\n"
-    "  benthic reference --markdown\n"
+    "  benthic run jobs/quickstart.toml --out results/quickstart\n"
+    "  mpirun -np 17 benthic run jobs/paper.toml --out results/paper   # 1 master, 16 workers\n"
+    "  benthic resume results/paper\n"
+    "  benthic info results/paper\n"
+    "  benthic compare results/paper --plot figures/paper\n"
+    "  benthic replay results/paper/runs/nm0-1.h5 --out best.h5 --png pictures\n"
     "\n"
     "Run `benthic SUBCOMMAND --help` for a subcommand's options.\n"
     "Exit status: 0 success, 1 the command failed (e.g. an invalid job), 2 a usage error.";

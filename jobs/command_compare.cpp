@@ -19,12 +19,18 @@ void add_compare_command(CLI::App& app, const Console& console) {
   auto o = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
       "compare",
+      "compare conditions: best survival per generation (Figure 1), pairwise tests (Table 2)");
+  command->footer(
       "Compare the conditions of stored experiments: per condition and generation the median, "
-      "first and third quartile over runs of the best survival (the paper's Figure 1), then, at "
-      "one generation, every pair of conditions tested with the paired Student t-test (runs "
+      "first and third quartile over runs of the best survival (the paper's Figure 1), then, "
+      "at one generation, every pair of conditions tested with the paired Student t-test (runs "
       "paired by seed order) and Mann-Whitney U with the Vargha-Delaney A12 effect size, "
-      "p-values Holm-corrected (the paper's Table 2). Runs of different jobs can be compared when "
-      "their world parameters agree.");
+      "p-values Holm-corrected (the paper's Table 2). Runs of different jobs can be compared "
+      "when their world parameters agree.\n"
+      "Examples:\n"
+      "  benthic compare results/paper\n"
+      "  benthic compare results/paper results/paper-more-seeds --generation 100 --csv\n"
+      "  benthic compare results/paper --plot figures/paper   # figures/paper-*.png and .svg");
   command->add_option("INPUTS", o->inputs, "experiment directories (their runs/*.h5) or run files")
       ->required();
   command->add_option("--generation", o->generation,

@@ -263,11 +263,11 @@ void print_other(std::ostream& out, const Json& info) {
 void add_info_command(CLI::App& app, const Console& console) {
   auto args = std::make_shared<InfoArguments>();
   CLI::App* command = app.add_subcommand(
-      "info",
-      "Show what an experiment directory or a stored file holds: for an experiment its job, and "
-      "per run the status, generations done, best survival so far and archive size; for a run "
-      "file its statistics per generation; for a checkpoint or a trajectory what it is of.");
+      "info", "summarise an experiment directory or a stored file (--json for scripts)");
   command->footer(
+      "Show what an experiment directory or a stored file holds: for an experiment its job, and "
+      "per run the status, generations done, best survival so far and archive size; for a run file "
+      "its statistics per generation; for a checkpoint or a trajectory what it is of.\n\n"
       "Every file is read through the same checks as `benthic resume`: a damaged, truncated or "
       "foreign file (or one that is not HDF5) is reported by name with what is wrong, and the "
       "exit status is 1.");

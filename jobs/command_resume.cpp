@@ -22,11 +22,12 @@ void add_resume_command(CLI::App& app, const Console& console) {
   auto args = std::make_shared<ResumeArguments>();
   CLI::App* command = app.add_subcommand(
       "resume",
+      "continue a stopped or killed experiment (or extend a finished one) from its checkpoints");
+  command->footer(
       "Continue an experiment that was stopped or killed (or extend a finished one) from the "
       "newest valid checkpoint of each run. The job is the one stored in DIR/experiment.h5; the "
-      "rows a run file holds beyond its checkpoint are removed and computed again, so the "
-      "results are those of an uninterrupted job.");
-  command->footer(
+      "rows a run file holds beyond its checkpoint are removed and computed again, so the results "
+      "are those of an uninterrupted job.\n\n"
       "A damaged checkpoint is reported and the one before it is used; a run file damaged by a "
       "kill is restored from its mirror. Only evolution.generations may be changed, and only "
       "increased (--set evolution.generations=N extends every run); any other difference from "

@@ -24,12 +24,12 @@ struct RunArguments {
 void add_run_command(CLI::App& app, const Console& console) {
   auto args = std::make_shared<RunArguments>();
   CLI::App* command = app.add_subcommand(
-      "run",
+      "run", "evolve every run of a job (under mpirun: rank 0 the GA, the others evaluate)");
+  command->footer(
       "Evolve every run of a job: each condition with each of its seeds. Without mpirun (or with "
       "one rank) every evaluation runs in this process; under `mpirun -np N` rank 0 runs the "
       "genetic algorithm of every run and ranks 1..N-1 evaluate genomes. One progress line is "
-      "printed per generation of each run.");
-  command->footer(
+      "printed per generation of each run.\n\n"
       "Writes DIR/experiment.h5 (the job and the table of runs), DIR/runs/<run>.h5 (every "
       "generation), DIR/checkpoints/<run>/ (to continue with `benthic resume DIR`), "
       "DIR/trajectories/<run>/ (replays for ParaView) and DIR/status.json. Inspect them with "
