@@ -360,7 +360,7 @@ void add_replay_command(CLI::App& app, const Console& console) {
   command->footer(
       "Re-simulate a genome stored in a run file: its trajectory (frames for ParaView), optionally "
       "pictures of the organism, and a check that the replay reproduces the stored survival and "
-      "descriptor bit for bit\n\n"
+      "descriptor bit for bit.\n\n"
       "Reads the genome of one individual of a run file written by `benthic run` "
       "(DIR/runs/<run>.h5), by default the best of the last generation stored: the highest "
       "stored survival, the first in population order on ties (the individual the run's own "
