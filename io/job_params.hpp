@@ -53,14 +53,22 @@ struct OutputParams {
 
 // [guards]: budgets of one evaluation; an evaluation over budget is recorded as failed.
 struct GuardParams {
-  int max_steps = 0;            // 0: the steps implied by world.duration / world.dt
-  double wall_seconds = 600.0;  // wall-clock budget of one evaluation
+  int max_steps = 0;  // 0: the steps implied by world.duration / world.dt
+  // A safety net against a runaway evaluation, not a limit of the model: an evaluation is
+  // already bounded by world.duration and world.max_cells (about 3 minutes at most on one core
+  // of the machine in docs/benchmarks.md). An evaluation stopped by it depends on the machine and
+  // its load, so the default is generous (600 s failed evaluations on a loaded node); 0 turns it
+  // off, for results that depend on nothing but the job.
+  double wall_seconds = 3600.0;
 
   template <class V>
   void visit(V& v) {
     v(ParamInfo{"max_steps", "step budget of one evaluation (0: duration / dt)", "steps", 0, 2e9},
       max_steps);
-    v(ParamInfo{"wall_seconds", "wall-clock budget of one evaluation", "s", 0.001, 1e7},
+    v(ParamInfo{"wall_seconds",
+                "wall-clock budget of one evaluation (0: none); an evaluation over it depends on "
+                "the machine's load",
+                "s", 0, 1e7},
       wall_seconds);
   }
 };

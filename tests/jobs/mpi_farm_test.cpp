@@ -236,7 +236,7 @@ TEST_F(MpiFarm, TheJobsWallClockBudgetFailsLongerEvaluationsAndLeavesTheOthersEx
   const std::vector<EvaluationTask> tasks = first_tasks(job);
   SerialEvaluator unguarded(job.world, guards_of(job));
   const Results expected = evaluate_all(unguarded, tasks);
-  job.guards.wall_seconds = 0.001;  // the smallest a job file accepts
+  job.guards.wall_seconds = 0.001;  // a budget every long evaluation exceeds
   MpiEvaluator farm(world(), job, [] { return false; });
   const Results got = evaluate_all(farm, tasks);
   ASSERT_EQ(got.size(), tasks.size());
