@@ -1,6 +1,7 @@
 // `benthic compare` on a small real experiment made by the test: the expected structure and
 // numbers, the plots, and clear errors for missing or mismatched inputs.
 #include "jobs/compare.hpp"
+#include "io/store_testing.hpp"
 
 #include <gtest/gtest.h>
 
@@ -29,11 +30,9 @@ const std::string kBenthic = BENTHIC_BINARY_DIR "/jobs/benthic";
 
 // One small experiment shared by the tests of this file (made once).
 const fs::path& experiment() {
-  static const fs::path dir = [] {
-    const fs::path d =
-        fs::temp_directory_path() / ("benthic-compare-test-" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
+  // Removed when the test program ends.
+  static const test::TempDirectory dir("compare_experiment");
+  [[maybe_unused]] static const bool made = [](const fs::path& d) {
     std::ofstream(d / "tiny.toml")
         << "preset = \"paper\"\n[experiment]\nname = \"tiny\"\n"
            "conditions = [\"survival\", \"nm0\"]\nruns_per_condition = 3\n"
@@ -43,9 +42,9 @@ const fs::path& experiment() {
     const std::string out = capture(
         kBenthic + " run " + (d / "tiny.toml").string() + " --out " + (d / "out").string(), status);
     EXPECT_EQ(status, 0) << out;
-    return d;
-  }();
-  return dir;
+    return true;
+  }(dir.path());
+  return dir.path();
 }
 
 TEST(Compare, QuartilesAndTestsOfASmallExperiment) {

@@ -21,6 +21,7 @@
 
 #include "io/h5/file.hpp"
 #include "io/run_file.hpp"
+#include "io/store_testing.hpp"
 #include "io/trajectory_file.hpp"
 
 namespace benthic {
@@ -53,11 +54,9 @@ Outcome run(const std::string& command, bool merge_stderr = true) {
 // stored) and an nm2 run (2000-value images stored), every generation's best also replayed by the
 // run itself into trajectories/.
 const fs::path& experiment() {
-  static const fs::path dir = [] {
-    const fs::path d =
-        fs::temp_directory_path() / ("benthic-replay-test-" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
+  // Removed when the test program ends.
+  static const test::TempDirectory dir("replay_experiment");
+  [[maybe_unused]] static const bool made = [](const fs::path& d) {
     std::ofstream(d / "tiny.toml")
         << "preset = \"paper\"\n[experiment]\nname = \"tiny\"\n"
            "conditions = [\"survival\", \"nm2\"]\nruns_per_condition = 1\n"
@@ -69,9 +68,9 @@ const fs::path& experiment() {
     const Outcome o =
         run(kBenthic + " run " + (d / "tiny.toml").string() + " --out " + (d / "out").string());
     EXPECT_EQ(o.status, 0) << o.out;
-    return d;
-  }();
-  return dir;
+    return true;
+  }(dir.path());
+  return dir.path();
 }
 
 fs::path run_file(const std::string& name) {
