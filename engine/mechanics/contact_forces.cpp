@@ -50,11 +50,22 @@ void init_anchors(Contact& c, const CellStore& cells) {
   c.elongation = 0;
 }
 
-void apply_contact_forces(CellStore& cells, std::vector<Contact>& contacts,
-                          const WorldParams& params) {
+namespace {
+
+// The contact loop; with kMeasure it also computes what compute_volumes(with_area = false) and
+// compute_free_areas would compute right after it (see apply_contact_forces_and_measure).
+template <bool kMeasure>
+void contact_forces(CellStore& cells, std::vector<Contact>& contacts, const WorldParams& params) {
   const auto& mech = params.mechanics;
   const auto& adh = params.adhesion;
   const double dt = params.world.dt;
+  const std::size_t n = cells.size();
+  if constexpr (kMeasure) {
+    for (std::size_t i = 0; i < n; ++i) {
+      cells.volume[i] = sphere_volume(cells.radius[i]);
+      cells.free_area[i] = cells.area[i];
+    }
+  }
   std::size_t kept = 0;
   for (std::size_t k = 0; k < contacts.size(); ++k) {
     Contact& c = contacts[k];
@@ -62,6 +73,16 @@ void apply_contact_forces(CellStore& cells, std::vector<Contact>& contacts,
     update_contact_geometry(c, cells.position[a], cells.position[b], cells.radius[a],
                             cells.radius[b]);
     if (c.disk_radius2 <= 0) continue;  // the cells came apart: the contact (and bond) ends
+    if constexpr (kMeasure) {
+      // compute_volumes and compute_free_areas over the kept contacts, in contact order: the
+      // planes, disk and radii they read are final here (nothing below changes them).
+      const double ha = cap_height(cells.radius[a], c.plane_a);
+      const double hb = cap_height(cells.radius[b], c.plane_b);
+      cells.volume[a] -= cap_volume(cells.radius[a], ha);
+      cells.volume[b] -= cap_volume(cells.radius[b], hb);
+      cells.free_area[a] -= c.disk_area;
+      cells.free_area[b] -= c.disk_area;
+    }
 
     const bool was_real = c.alpha > adh.real_threshold;
     c.alpha = adhesion_coefficient(cells.solid[a], cells.solid[b], was_real);
@@ -127,6 +148,25 @@ void apply_contact_forces(CellStore& cells, std::vector<Contact>& contacts,
     ++kept;
   }
   contacts.resize(kept);
+  if constexpr (kMeasure) {
+    const double min_v = params.mechanics.min_volume_fraction;
+    for (std::size_t i = 0; i < n; ++i) {
+      cells.volume[i] = std::max(cells.volume[i], min_v * sphere_volume(cells.rest_radius[i]));
+      cells.free_area[i] = std::max(cells.free_area[i], 0.0);
+    }
+  }
+}
+
+}  // namespace
+
+void apply_contact_forces(CellStore& cells, std::vector<Contact>& contacts,
+                          const WorldParams& params) {
+  contact_forces<false>(cells, contacts, params);
+}
+
+void apply_contact_forces_and_measure(CellStore& cells, std::vector<Contact>& contacts,
+                                      const WorldParams& params) {
+  contact_forces<true>(cells, contacts, params);
 }
 
 }  // namespace benthic

@@ -18,6 +18,14 @@ double adhesion_coefficient(bool solid_a, bool solid_b, bool was_real_adhesion);
 void apply_contact_forces(CellStore& cells, std::vector<Contact>& contacts,
                           const WorldParams& params);
 
+// apply_contact_forces, then what compute_volumes(with_area = false) and compute_free_areas
+// would give right after it (V with the new planes and radii, A minus the new disks), in one pass
+// over the contacts. The same operations in the same order per cell, so the same bits. Neither
+// reads what update_pressures_and_radii changes except the radius (V), so Physics::step calls
+// this in place of the three.
+void apply_contact_forces_and_measure(CellStore& cells, std::vector<Contact>& contacts,
+                                      const WorldParams& params);
+
 // Places both anchors of a new contact at the centre of its contact disk.
 void init_anchors(Contact& c, const CellStore& cells);
 

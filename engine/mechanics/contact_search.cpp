@@ -104,6 +104,8 @@ void ContactSearch::find_new_contacts(const CellStore& cells, std::vector<Contac
   const std::size_t n = cells.size();
   if (n < 2) {
     reference_id_.clear();  // forces a rebuild once there are two cells
+    adjacency_.rebuild(contacts, n);
+    adjacency_contacts_ = contacts.size();
     return;
   }
   const std::size_t old_count = reference_id_.size();
@@ -127,6 +129,7 @@ void ContactSearch::find_new_contacts(const CellStore& cells, std::vector<Contac
   if (rebuild) rebuild_candidates(cells);
 
   adjacency_.rebuild(contacts, n);
+  adjacency_contacts_ = contacts.size();
   const double tolerance = params.mechanics.contact_tolerance;
   found_.clear();
   for (const auto& [i, j] : candidates_) {

@@ -36,12 +36,18 @@ class ContactSearch {
   // do not force a rebuild.
   void remove_cells(const std::vector<std::uint8_t>& keep);
 
+  // The contacts of every cell as the last find_new_contacts found them, before it appended its
+  // new contacts: contacts[0, adjacency_contacts()) are in it, the new ones follow in the array.
+  // Valid while neither the contacts nor the cells change.
+  const ContactAdjacency& adjacency() const { return adjacency_; }
+  std::size_t adjacency_contacts() const { return adjacency_contacts_; }
+
   // How many times the candidate list was rebuilt from the grid (for benchmarks).
   std::size_t rebuilds() const { return rebuilds_; }
 
  private:
   static constexpr double kSkin =
-      8.0;  // world units; a speed knob only, results do not depend on it
+      12.0;  // world units; a speed knob only, results do not depend on it
 
   // Movement plus growth of cell i since the list was built.
   double drift(const CellStore& cells, std::size_t i) const;
@@ -58,6 +64,7 @@ class ContactSearch {
   std::vector<double> drift_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> found_;
   std::vector<std::uint32_t> new_index_;
+  std::size_t adjacency_contacts_ = 0;  // contacts in adjacency_
   std::size_t rebuilds_ = 0;
 };
 

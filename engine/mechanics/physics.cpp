@@ -25,12 +25,12 @@ void Physics::step(const WorldParams& params, CellStore& cells, std::vector<Cont
   // 6b: the water's forces; the 2016 ground rule sees only these external forces.
   apply_water_forces(cells, params);
   if (!threshold_on_total) apply_ground_threshold(cells, params);
-  // 6c: every contact.
-  apply_contact_forces(cells, contacts, params);
-  // 6d: V with the new planes (A is not recomputed), pressure, radius, integration.
-  compute_volumes(cells, contacts, params, /*with_area=*/false);
+  // 6c: every contact; 6d: V with the new planes (A is not recomputed) and the free areas, in
+  // the same pass (compute_volumes(with_area = false) and compute_free_areas, fused: the free
+  // areas read only A and the new disks, which the pressures and radii below do not change).
+  apply_contact_forces_and_measure(cells, contacts, params);
+  // 6d: pressure, radius, integration.
   update_pressures_and_radii(cells, params);
-  compute_free_areas(cells, contacts);
   apply_angular_damping(cells, params);
   if (threshold_on_total) apply_ground_threshold(cells, params);
   integrate(cells, params);

@@ -20,6 +20,11 @@ class Physics {
   // The cells were compacted with `keep` (see ContactSearch::remove_cells).
   void remove_cells(const std::vector<std::uint8_t>& keep) { search_.remove_cells(keep); }
 
+  // The contacts of every cell in the last contact search, before its new contacts were
+  // appended (ContactSearch::adjacency); the contacts from adjacency_contacts() on are not in it.
+  const ContactAdjacency& adjacency() const { return search_.adjacency(); }
+  std::size_t adjacency_contacts() const { return search_.adjacency_contacts(); }
+
   // Only the search for new contacts (e.g. after cells were placed by hand).
   void find_new_contacts(const WorldParams& params, const CellStore& cells,
                          std::vector<Contact>& contacts) {

@@ -120,26 +120,24 @@ void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiolog
   }
 }
 
-namespace {
-
-void exchange(const WorldParams& params, const std::vector<Contact>& contacts,
-              std::vector<double>& level) {
-  const double dt = params.world.dt;
-  for (const Contact& c : contacts) {
-    if (c.alpha <= params.adhesion.real_threshold) continue;
-    const double dp = std::max(0.0, level[c.b]) - std::max(0.0, level[c.a]);
-    const double flow = darcy_transfer(params.energy, dt, c.adhesion_area, dp, c.distance);
-    level[c.a] -= flow;
-    level[c.b] += flow;
-  }
-}
-
-}  // namespace
-
 void exchange_energy(const WorldParams& params, const std::vector<Contact>& contacts,
                      CellBiology& bio) {
-  exchange(params, contacts, bio.nutrient);
-  exchange(params, contacts, bio.light);
+  // Nutrient, then light, per contact in one pass: each level only ever reads and writes its own
+  // array, so every value sees the same operations in the same order as two passes would do.
+  const double dt = params.world.dt;
+  std::vector<double>& nutrient = bio.nutrient;
+  std::vector<double>& light = bio.light;
+  for (const Contact& c : contacts) {
+    if (c.alpha <= params.adhesion.real_threshold) continue;
+    const double dp_n = std::max(0.0, nutrient[c.b]) - std::max(0.0, nutrient[c.a]);
+    const double flow_n = darcy_transfer(params.energy, dt, c.adhesion_area, dp_n, c.distance);
+    nutrient[c.a] -= flow_n;
+    nutrient[c.b] += flow_n;
+    const double dp_l = std::max(0.0, light[c.b]) - std::max(0.0, light[c.a]);
+    const double flow_l = darcy_transfer(params.energy, dt, c.adhesion_area, dp_l, c.distance);
+    light[c.a] -= flow_l;
+    light[c.b] += flow_l;
+  }
 }
 
 }  // namespace benthic

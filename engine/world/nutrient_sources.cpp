@@ -29,6 +29,8 @@ double reach_power(double reach, int exponent) {
 
 // Consecutive cells sensed against one list of candidate sources.
 constexpr std::size_t kSenseGroup = 32;
+// The side of the cells of space that order the sensing cells into groups (a speed knob only).
+constexpr double kSenseCell = 64.0;
 constexpr double kReachMargin = 1.001;
 
 double box_distance_sq(const Vec3& lo, const Vec3& hi, double x, double y, double z) {
@@ -168,16 +170,37 @@ double NutrientField::available(const Vec3& point, double kappa) const {
 
 void NutrientField::sense(std::span<const Vec3> positions, std::span<double> sensed) {
   // Candidates keep source order, and every source left out adds exactly +0 to a sum of
-  // non-negative terms: the result is the full sum's to the bit.
-  for (std::size_t first = 0; first < positions.size(); first += kSenseGroup) {
-    const std::size_t count = std::min(kSenseGroup, positions.size() - first);
-    collect_candidates(positions.subspan(first, count));
-    for (std::size_t i = first; i < first + count; ++i) {
-      const Vec3& p = positions[i];
-      if (p.y() > sense_below_)
-        sensed[i] = 0.0;
-      else
-        sensed[i] = reach_exponent_ == 1 ? sum_candidates<1>(p) : sum_candidates<2>(p);
+  // non-negative terms: the result is the full sum's to the bit, whichever cells share a group.
+  // Groups are made of nearby cells (below sense_below, sorted by a coarse cell of space), so
+  // that each group's box, and with it its candidate list, stays small.
+  order_.clear();
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    const Vec3& p = positions[i];
+    if (p.y() > sense_below_) {
+      sensed[i] = 0.0;
+      continue;
+    }
+    // The key only orders the cells (any order gives the same sums): 21 bits per axis of
+    // floor(p / kSenseCell), wrapped; non-finite positions get whatever key the cast gives.
+    std::uint64_t key = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+      const double c = p[axis] / kSenseCell;
+      const std::int64_t cell =
+          std::isfinite(c) && std::abs(c) < 1e15 ? static_cast<std::int64_t>(std::floor(c)) : 0;
+      key = (key << 21) | (static_cast<std::uint64_t>(cell) & ((1u << 21) - 1));
+    }
+    order_.emplace_back(key, static_cast<std::uint32_t>(i));
+  }
+  std::sort(order_.begin(), order_.end());
+  for (std::size_t first = 0; first < order_.size(); first += kSenseGroup) {
+    const std::size_t count = std::min(kSenseGroup, order_.size() - first);
+    group_.clear();
+    for (std::size_t g = first; g < first + count; ++g) group_.push_back(positions[order_[g].second]);
+    collect_candidates(group_);
+    for (std::size_t g = first; g < first + count; ++g) {
+      const std::uint32_t i = order_[g].second;
+      sensed[i] = reach_exponent_ == 1 ? sum_candidates<1>(positions[i])
+                                       : sum_candidates<2>(positions[i]);
     }
   }
 }

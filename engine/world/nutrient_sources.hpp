@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "engine/core/vec.hpp"
@@ -100,6 +101,8 @@ class NutrientField {
   // safety margin); negative for a source with nothing to give.
   std::vector<double> reach_sq_;
   std::vector<std::uint32_t> candidates_;  // sources that may reach the current group of cells
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> order_;  // cells below sense_below, by place
+  std::vector<Vec3> group_;                                     // positions of the current group
 };
 
 }  // namespace benthic

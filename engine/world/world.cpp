@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "engine/core/compact.hpp"
 #include "engine/mechanics/numerical_error.hpp"
 #include "engine/world/energy.hpp"
 #include "engine/world/grn_coupling.hpp"
@@ -109,7 +110,16 @@ void World::behave() {
   const double dt = params_.world.dt;
   const auto& energy = params_.energy;
   network_.step_cells(grn_.leftCols(static_cast<Eigen::Index>(n)));
-  adjacency_.rebuild(contacts_, n);
+  // The contact search's adjacency describes these cells and the contacts before its new ones
+  // (divide reads those from the array); rebuilt here only if it does not match them.
+  const ContactAdjacency* adjacency = &physics_.adjacency();
+  std::size_t covered = physics_.adjacency_contacts();
+  if (adjacency->offset.size() != n + 1 || covered > contacts_.size() ||
+      adjacency->contact.size() != 2 * covered) {
+    adjacency_.rebuild(contacts_, n);
+    adjacency = &adjacency_;
+    covered = contacts_.size();
+  }
   keep_.assign(n, 1);
   bool any_dead = false;
   for (std::size_t i = 0; i < n; ++i) {
@@ -145,7 +155,7 @@ void World::behave() {
       bio_.light[i] -= energy.quiescent_rate * dt;
       bio_.nutrient[i] -= energy.quiescent_rate * dt;
     } else if (cells_.relative_volume[i] >= params_.growth.division_volume) {
-      divide(i, adjacency_);
+      divide(i, *adjacency, covered);
     } else {
       const auto& g = params_.growth;
       const double gain = std::max(0.0, bio_.random[i].normal(g.rate_mean * dt, g.rate_sd * dt));
@@ -160,7 +170,7 @@ void World::behave() {
   }
 }
 
-void World::divide(std::size_t mother, const ContactAdjacency& adjacency) {
+void World::divide(std::size_t mother, const ContactAdjacency& adjacency, std::size_t covered) {
   Vec3 axis = bio_.division_axis[mother];
   if (axis.isZero()) axis = random_unit(mother);
   // The mother is reset first, then the daughter placed along the axis, overlapping her.
@@ -168,12 +178,16 @@ void World::divide(std::size_t mother, const ContactAdjacency& adjacency) {
   cells_.radius[mother] = cells_.rest_radius[mother];
   cells_.previous_radius[mother] = cells_.rest_radius[mother];
   double reach = params_.growth.max_offset;
-  for (std::uint32_t p = adjacency.begin(mother); p < adjacency.end(mother); ++p) {
-    const Contact& ct = contacts_[adjacency.contact[p]];
+  // The mother's contacts in contact order: those in the adjacency, then the newer ones.
+  const auto cut_reach = [&](const Contact& ct) {
     const bool is_a = ct.a == mother;
     const double cosine = (is_a ? ct.normal : Vec3(-ct.normal)).dot(axis);
     if (cosine > 0) reach = std::min(reach, (is_a ? ct.plane_a : ct.plane_b) / cosine);
-  }
+  };
+  for (std::uint32_t p = adjacency.begin(mother); p < adjacency.end(mother); ++p)
+    cut_reach(contacts_[adjacency.contact[p]]);
+  for (std::size_t k = covered; k < contacts_.size(); ++k)
+    if (contacts_[k].a == mother || contacts_[k].b == mother) cut_reach(contacts_[k]);
   const double s = params_.growth.offset_factor * reach;
   cells_.position[mother] -= params_.growth.mother_shift * s * axis;
   const Vec3 daughter_at = cells_.position[mother] + s * axis;
@@ -195,8 +209,10 @@ void World::divide(std::size_t mother, const ContactAdjacency& adjacency) {
 }
 
 void World::remove_dead(const std::vector<std::uint8_t>& keep) {
-  Eigen::Index out = 0;
-  for (std::size_t i = 0; i < keep.size(); ++i)
+  // Columns before the first dead cell stay where they are.
+  const std::size_t first = first_removed(keep, keep.size());
+  Eigen::Index out = static_cast<Eigen::Index>(first);
+  for (std::size_t i = first; i < keep.size(); ++i)
     if (keep[i]) {
       if (out != static_cast<Eigen::Index>(i))
         grn_.col(out) = grn_.col(static_cast<Eigen::Index>(i));

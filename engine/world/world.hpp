@@ -50,7 +50,8 @@ class World {
   void write_grn_inputs();
   Vec3 division_axis(std::size_t i);
   void behave();
-  void divide(std::size_t mother, const ContactAdjacency& adjacency);
+  // `adjacency` lists the contacts [0, covered); the mother's later ones are searched for.
+  void divide(std::size_t mother, const ContactAdjacency& adjacency, std::size_t covered);
   Vec3 random_unit(std::size_t cell);
   void remove_dead(const std::vector<std::uint8_t>& keep);
 
