@@ -22,7 +22,13 @@ function(benthic_add_test_dir dir lib)
     endif()
     # Files named mpi_*_test.cpp only mean something under mpirun: registered below, not here.
     if(NOT name MATCHES "^mpi_")
-      gtest_discover_tests(${target} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+      gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
+      # Labels are set by a script of our own that CTest reads after the discovered tests:
+      # gtest_discover_tests(PROPERTIES LABELS "evo;slow") flattens the list on its way to the
+      # discovery step, which made the label evo and a property named slow.
+      set(label_script "${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake")
+      file(WRITE "${label_script}" "if(${target}_TESTS)\n  set_tests_properties(\${${target}_TESTS} PROPERTIES LABELS \"${labels}\")\nendif()\n")
+      set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${label_script}")
     endif()
   endforeach()
 endfunction()
