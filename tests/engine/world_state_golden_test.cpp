@@ -1,0 +1,134 @@
+// The whole state of the world after every step, hashed bit for bit, against golden values:
+// every array of CellStore and CellBiology, every field of every contact, the GRN
+// concentrations and the sources' contents. A speed-up of the engine must leave every one of
+// these hashes unchanged; a change of the model changes them, and then the commit must say so
+// (stored results of earlier versions no longer replay bit for bit).
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <type_traits>
+#include <vector>
+
+#include "engine/core/random.hpp"
+#include "engine/grn/random_genome.hpp"
+#include "engine/world/world.hpp"
+
+namespace benthic {
+namespace {
+
+// Contact has no padding: its bytes are its fields.
+static_assert(sizeof(Contact) == 2 * sizeof(std::uint32_t) + 19 * sizeof(double));
+
+class StateHash {
+ public:
+  template <class T>
+  void add_array(const std::vector<T>& values) {
+    // Plain values (Eigen's fixed-size vectors and quaternions are arrays of doubles, and no
+    // element type has padding), so their bytes are their bits.
+    static_assert(std::is_standard_layout_v<T>);
+    add_bytes(values.data(), values.size() * sizeof(T));
+  }
+  void add_bytes(const void* data, std::size_t bytes) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    h_ = hash_combine(h_, bytes);
+    std::size_t k = 0;
+    for (; k + 8 <= bytes; k += 8) {
+      std::uint64_t word;
+      std::memcpy(&word, p + k, 8);
+      h_ = hash_combine(h_, word);
+    }
+    for (; k < bytes; ++k) h_ = hash_combine(h_, p[k]);
+  }
+  std::uint64_t value() const { return h_; }
+
+ private:
+  std::uint64_t h_ = 0;
+};
+
+void add_world(StateHash& h, const World& world) {
+  CellStore cells = world.cells();  // for_each_array visits mutable arrays: hash a copy
+  cells.for_each_array([&](const auto& array) { h.add_array(array); });
+  CellBiology bio = world.biology();
+  bio.for_each_array([&](const auto& array) { h.add_array(array); });
+  h.add_array(world.contacts());
+  const std::size_t n = world.cell_count();
+  if (n > 0)
+    h.add_bytes(world.concentrations(0),
+                n * static_cast<std::size_t>(world.network().protein_count()) * sizeof(double));
+  for (const NutrientSource& s : world.sources()) h.add_bytes(&s.content, sizeof s.content);
+  const double clock = world.clock();
+  h.add_bytes(&clock, sizeof clock);
+}
+
+struct Trajectory {
+  std::uint64_t hash;
+  int steps;
+  std::size_t max_cells;
+};
+
+// Steps until the organism dies out, passes `cell_cap` cells or `step_cap` steps.
+Trajectory run(const WorldParams& params, const Genome& genome, std::size_t cell_cap,
+               int step_cap) {
+  World world(params, genome);
+  StateHash h;
+  std::size_t max_cells = world.cell_count();
+  while (world.cell_count() > 0 && world.cell_count() <= cell_cap && world.steps() < step_cap) {
+    world.step();
+    add_world(h, world);
+    max_cells = std::max(max_cells, world.cell_count());
+  }
+  return {h.value(), world.steps(), max_cells};
+}
+
+Genome drawn_genome(int draw, const GrnParams& grn, const RandomGenomeShape& shape) {
+  RandomStream stream(1, Purpose::test);
+  Genome genome;
+  for (int i = 0; i <= draw; ++i) genome = random_genome(grn, shape, stream);
+  return genome;
+}
+
+struct Case {
+  const char* name;
+  Preset preset;
+  int draw;        // of RandomStream(1, Purpose::test), as in simulate_test.cpp
+  int regulatory;  // regulatory proteins of the drawn genome
+  std::size_t cell_cap;
+  int step_cap;
+  std::uint64_t golden;
+};
+
+// Draw 31 of the paper shape is tests/data/genomes/grower_thousand.json, draw 95
+// grower_hundred.json; the others are ordinary generation-0 genomes, with and without
+// regulatory proteins, in both presets (the growers among the first 120 draws of each shape).
+constexpr Case kCases[] = {
+    {"grower_thousand", Preset::paper, 31, 0, 1000, 100000, 0x2015f2bd27bd6ec2ULL},
+    {"grower_hundred", Preset::paper, 95, 0, 1000, 100000, 0x3cd01c3010a6fe6fULL},
+    {"paper_draw_3", Preset::paper, 3, 0, 1000, 3000, 0x82119e6cc436d113ULL},
+    {"paper_draw_34_to_300_cells", Preset::paper, 34, 0, 300, 100000, 0x23bab484a46f4268ULL},
+    {"paper_draw_7_regulatory", Preset::paper, 7, 6, 1000, 3000, 0x400df6a2e9227802ULL},
+    {"paper_draw_9_regulatory", Preset::paper, 9, 6, 1000, 3000, 0xd14fae1b6460c59cULL},
+    {"paper_draw_108_regulatory_to_200", Preset::paper, 108, 6, 200, 4000, 0x3878b4fd4e44a333ULL},
+    {"original_2016_draw_47_to_200", Preset::original_2016, 47, 1, 200, 4000,
+     0x9c45d83f10252f82ULL},
+    {"original_2016_draw_52", Preset::original_2016, 52, 1, 1000, 3000, 0xfa9539e4e2376425ULL},
+    {"original_2016_draw_5", Preset::original_2016, 5, 1, 300, 3000, 0x51cb297309eb2588ULL},
+};
+
+TEST(WorldStateGolden, EveryStepOfEveryCaseHasItsGoldenHash) {
+  for (const Case& c : kCases) {
+    SCOPED_TRACE(c.name);
+    const WorldParams params = world_params(c.preset);
+    RandomGenomeShape shape;
+    shape.regulatory = c.regulatory;
+    const Genome genome = drawn_genome(c.draw, params.grn, shape);
+    const Trajectory t = run(params, genome, c.cell_cap, c.step_cap);
+    std::printf("%-32s steps %6d  max cells %5zu  hash 0x%016llxULL\n", c.name, t.steps,
+                t.max_cells, static_cast<unsigned long long>(t.hash));
+    EXPECT_EQ(t.hash, c.golden);
+  }
+}
+
+}  // namespace
+}  // namespace benthic
