@@ -66,12 +66,16 @@ void contact_forces(CellStore& cells, std::vector<Contact>& contacts, const Worl
       cells.free_area[i] = cells.area[i];
     }
   }
+  // The geometry first, in a loop of its own: it reads only positions and radii, which the
+  // loop below does not change, and its chain of a square root and divisions per contact
+  // overlaps across contacts here instead of stalling the loop below.
+  for (Contact& c : contacts)
+    update_contact_geometry(c, cells.position[c.a], cells.position[c.b], cells.radius[c.a],
+                            cells.radius[c.b]);
   std::size_t kept = 0;
   for (std::size_t k = 0; k < contacts.size(); ++k) {
     Contact& c = contacts[k];
     const std::uint32_t a = c.a, b = c.b;
-    update_contact_geometry(c, cells.position[a], cells.position[b], cells.radius[a],
-                            cells.radius[b]);
     if (c.disk_radius2 <= 0) continue;  // the cells came apart: the contact (and bond) ends
     if constexpr (kMeasure) {
       // compute_volumes and compute_free_areas over the kept contacts, in contact order: the

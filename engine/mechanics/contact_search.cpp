@@ -99,6 +99,15 @@ void ContactSearch::remove_cells(const std::vector<std::uint8_t>& keep) {
   compact(reference_radius_, keep);
 }
 
+void ContactSearch::group_candidates_by_lower_cell(std::size_t n) {
+  row_offset_.assign(n + 1, 0);
+  for (const auto& pair : candidates_) ++row_offset_[pair.first + 1];
+  for (std::size_t i = 0; i < n; ++i) row_offset_[i + 1] += row_offset_[i];
+  row_partner_.resize(candidates_.size());
+  row_fill_.assign(row_offset_.begin(), row_offset_.end() - 1);
+  for (const auto& [i, j] : candidates_) row_partner_[row_fill_[i]++] = j;
+}
+
 void ContactSearch::find_new_contacts(const CellStore& cells, std::vector<Contact>& contacts,
                                       const WorldParams& params) {
   const std::size_t n = cells.size();
@@ -130,25 +139,36 @@ void ContactSearch::find_new_contacts(const CellStore& cells, std::vector<Contac
 
   adjacency_.rebuild(contacts, n);
   adjacency_contacts_ = contacts.size();
+  group_candidates_by_lower_cell(n);
   const double tolerance = params.mechanics.contact_tolerance;
   found_.clear();
-  for (const auto& [i, j] : candidates_) {
-    const Vec3 delta = cells.position[j] - cells.position[i];
-    const double reach = cells.radius[i] + cells.radius[j];
-    const double d2 = delta.squaredNorm();
-    if (d2 >= reach * reach) continue;
-    bool known = false;
-    for (std::uint32_t p = adjacency_.begin(i); p < adjacency_.end(i) && !known; ++p)
-      known = adjacency_.partner[p] == j;
-    if (known) continue;
-    const double d = std::sqrt(d2);
-    const Vec3 u = d > kCoincidentDistance ? Vec3(delta / d) : Vec3::UnitY();
-    // j's membrane distance is at most R_j, and the test is monotonic in it: when even R_j
-    // cannot make the pair touch, j's planes need not be read.
-    const double membrane_i = membrane_distance(i, u, cells, contacts, adjacency_);
-    if (tolerance > 0 && !(d < tolerance * (membrane_i + cells.radius[j]))) continue;
-    const double membranes = membrane_i + membrane_distance(j, -u, cells, contacts, adjacency_);
-    if (d < tolerance * membranes) found_.emplace_back(i, j);
+  // Cell by cell: its partners are marked once, so that "already in contact" is one load per
+  // candidate, and a candidate is rejected by one well-predicted branch (most are either apart
+  // or in contact already).
+  constexpr std::uint32_t kNoMark = UINT32_MAX;
+  partner_mark_.assign(n, kNoMark);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t first = row_offset_[i], last = row_offset_[i + 1];
+    if (first == last) continue;
+    for (std::uint32_t p = adjacency_.begin(i); p < adjacency_.end(i); ++p)
+      partner_mark_[adjacency_.partner[p]] = i;
+    const Vec3 position_i = cells.position[i];
+    const double radius_i = cells.radius[i];
+    for (std::uint32_t q = first; q < last; ++q) {
+      const std::uint32_t j = row_partner_[q];
+      const Vec3 delta = cells.position[j] - position_i;
+      const double reach = radius_i + cells.radius[j];
+      const double d2 = delta.squaredNorm();
+      if ((d2 >= reach * reach) | (partner_mark_[j] == i)) continue;
+      const double d = std::sqrt(d2);
+      const Vec3 u = d > kCoincidentDistance ? Vec3(delta / d) : Vec3::UnitY();
+      // j's membrane distance is at most R_j, and the test is monotonic in it: when even R_j
+      // cannot make the pair touch, j's planes need not be read.
+      const double membrane_i = membrane_distance(i, u, cells, contacts, adjacency_);
+      if (tolerance > 0 && !(d < tolerance * (membrane_i + cells.radius[j]))) continue;
+      const double membranes = membrane_i + membrane_distance(j, -u, cells, contacts, adjacency_);
+      if (d < tolerance * membranes) found_.emplace_back(i, j);
+    }
   }
   // Creation order must not depend on the order of the candidates.
   std::sort(found_.begin(), found_.end());

@@ -53,6 +53,9 @@ class ContactSearch {
   double drift(const CellStore& cells, std::size_t i) const;
   void rebuild_candidates(const CellStore& cells);
   void refresh_stale_cells(const CellStore& cells);
+  // The candidate pairs as rows: the higher cells of cell i's pairs are
+  // row_partner_[row_offset_[i], row_offset_[i + 1]).
+  void group_candidates_by_lower_cell(std::size_t n);
 
   UniformGrid grid_;
   ContactAdjacency adjacency_;
@@ -63,6 +66,8 @@ class ContactSearch {
   std::vector<std::uint8_t> stale_;
   std::vector<double> drift_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> found_;
+  std::vector<std::uint32_t> row_offset_, row_partner_, row_fill_;
+  std::vector<std::uint32_t> partner_mark_;  // partner_mark_[j] == i: j is in contact with i
   std::vector<std::uint32_t> new_index_;
   std::size_t adjacency_contacts_ = 0;  // contacts in adjacency_
   std::size_t rebuilds_ = 0;

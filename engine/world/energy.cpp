@@ -1,6 +1,7 @@
 #include "engine/world/energy.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace benthic {
 
@@ -15,33 +16,42 @@ namespace {
 // Consecutive cells absorb against one list of candidate sources.
 constexpr std::size_t kAbsorbGroup = 32;
 
-// Whether a source may offer nutrient anywhere in the box [lo, hi]: false only when the box lies
-// beyond the source's zero distance with a wide margin (1e-3 relative, against the 1e-9 of the
-// per-cell cutoff), so that every cell in the box fails that cutoff too. Rounding is monotonic,
-// so no cell's squared distance to the source is below the box's.
-bool may_reach(const NutrientSource& s, const Vec3& lo, const Vec3& hi, double reach2,
-               bool reach_exponent_one) {
-  const double rk = s.content / s.initial;  // as the per-cell cutoff computes it
-  if (!(rk > 0)) return true;               // no zero distance to rely on: the exact test decides
-  const double gx = std::max({0.0, lo.x() - s.position.x(), s.position.x() - hi.x()});
-  const double gy = std::max({0.0, lo.y() - s.position.y(), s.position.y() - hi.y()});
-  const double gz = std::max({0.0, lo.z() - s.position.z(), s.position.z() - hi.z()});
-  const double box_d2 = gx * gx + gy * gy + gz * gz;
+// The squared distance from a box beyond which a source offers nothing, with a wide margin (1e-3
+// relative, against the 1e-9 of the per-cell cutoff), so that every cell in a box farther away
+// fails that cutoff too: infinite (every box is within reach) when there is no zero distance to
+// rely on. rk = C_t / C_t0 as the per-cell cutoff computes it.
+double box_reach_limit(double rk, double reach2, bool reach_exponent_one) {
+  if (!(rk > 0)) return std::numeric_limits<double>::infinity();
   // The squared zero distance: d^2 rk^2 = R^2 (exponent 1) or d^2 rk = R^2 (exponent 2).
   const double zero_d2 = reach_exponent_one ? reach2 / (rk * rk) : reach2 / rk;
-  return !(box_d2 > zero_d2 * 1.001 + 1.0);  // NaN or infinity: a candidate
+  return zero_d2 * 1.001 + 1.0;
+}
+
+// Whether a source at `at` may offer nutrient anywhere in the box [lo, hi] (`limit` from
+// box_reach_limit). Rounding is monotonic, so no cell's squared distance to the source is below
+// the box's.
+bool may_reach(const Vec3& at, const Vec3& lo, const Vec3& hi, double limit) {
+  const double gx = std::max(0.0, std::max(lo.x() - at.x(), at.x() - hi.x()));
+  const double gy = std::max(0.0, std::max(lo.y() - at.y(), at.y() - hi.y()));
+  const double gz = std::max(0.0, std::max(lo.z() - at.z(), at.z() - hi.z()));
+  const double box_d2 = gx * gx + gy * gy + gz * gz;
+  return !(box_d2 > limit);  // NaN: a candidate
 }
 
 }  // namespace
 
 void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiology& bio,
                    std::vector<NutrientSource>& sources) {
-  std::vector<std::uint32_t> candidates;
-  absorb_energy(params, cells, bio, sources, candidates);
+  AbsorptionScratch scratch;
+  absorb_energy(params, cells, bio, sources, scratch);
 }
 
 void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiology& bio,
-                   std::vector<NutrientSource>& sources, std::vector<std::uint32_t>& candidates) {
+                   std::vector<NutrientSource>& sources, AbsorptionScratch& scratch) {
+  std::vector<std::uint32_t>& candidates = scratch.candidates;
+  std::vector<double>& ratio = scratch.ratio;
+  std::vector<double>& peak = scratch.peak;
+  std::vector<double>& limit = scratch.limit;
   const double dt = params.world.dt;
   const auto& e = params.energy;
   const bool reach_exponent_one = params.nutrient.reach_exponent == 1;
@@ -50,6 +60,21 @@ void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiolog
   // 1 / R_t0^e, as available_nutrient computes it.
   const double reach_power = reach_exponent_one ? params.nutrient.reach : reach2;
   const double inverse = 1.0 / reach_power;
+  // The largest offer of a source, C_t r, or +inf where that bound is not used.
+  const auto peak_offer = [&](const NutrientSource& s, double rk) {
+    return inverse > 0 && s.initial > 0 ? s.content * rk : std::numeric_limits<double>::infinity();
+  };
+  // Per source, kept current as cells drain it: the ratio, the peak and the box limit.
+  const auto refresh = [&](std::uint32_t k) {
+    const NutrientSource& s = sources[k];
+    ratio[k] = s.content / s.initial;
+    peak[k] = peak_offer(s, ratio[k]);
+    limit[k] = box_reach_limit(ratio[k], reach2, reach_exponent_one);
+  };
+  ratio.resize(sources.size());
+  peak.resize(sources.size());
+  limit.resize(sources.size());
+  for (std::uint32_t k = 0; k < sources.size(); ++k) refresh(k);
   const std::size_t n = cells.size();
   for (std::size_t first = 0; first < n; first += kAbsorbGroup) {
     const std::size_t last = std::min(n, first + kAbsorbGroup);
@@ -71,8 +96,7 @@ void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiolog
       for (std::uint32_t k = 0; k < sources.size(); ++k) {
         const NutrientSource& s = sources[k];
         if (s.content <= 0) continue;  // skipped by every cell below
-        if (!finite_box || may_reach(s, lo, hi, reach2, reach_exponent_one))
-          candidates.push_back(k);
+        if (!finite_box || may_reach(s.position, lo, hi, limit[k])) candidates.push_back(k);
       }
     }
     for (std::size_t i = first; i < last; ++i) {
@@ -85,18 +109,19 @@ void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiolog
       const Vec3& at = cells.position[i];
       if (at.y() > sense_below) continue;  // nothing to absorb
       for (const std::uint32_t k : candidates) {
+        // The offer never exceeds its peak C_t r (at d = 0; rounding is monotonic): a level at
+        // or above the peak takes nothing, whatever the distance. Most candidates end here, so
+        // this test comes first (the tests below only skip, so their order does not matter).
+        if (peak[k] <= bio.nutrient[i]) continue;
         NutrientSource& s = sources[k];
         if (s.content <= 0) continue;
         // Out of reach: (d / R)^e r >= 1 means the source offers 0. Tested on squares, with a
         // margin so that the borderline cases still go through the exact formula (the result is
         // the same bits as without this shortcut).
-        const double rk = s.content / s.initial;
+        const double rk = ratio[k];  // s.content / s.initial
         const double d2 = (s.position - at).squaredNorm();
         const double scaled = reach_exponent_one ? d2 * rk * rk : d2 * rk;
         if (scaled >= reach2 * (1.0 + 1e-9)) continue;
-        // The offer never exceeds its peak C_t r (at d = 0; rounding is monotonic): a level at
-        // or above the peak takes nothing, whatever the distance.
-        if (inverse > 0 && s.initial > 0 && s.content * rk <= bio.nutrient[i]) continue;
         // available_nutrient(params.nutrient, s, at, 1.0), inline: `at` is below sense_below,
         // the content positive, and rk is its ratio.
         double offered = 0.0;
@@ -114,6 +139,7 @@ void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiolog
         const double dp = std::max(0.0, bio.nutrient[i]) - std::max(0.0, offered);
         const double gained = darcy_transfer(e, dt, area, dp, e.absorption_length);
         s.content -= gained;
+        refresh(k);
         bio.nutrient[i] += gained;
       }
     }

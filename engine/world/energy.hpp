@@ -16,11 +16,18 @@ namespace benthic {
 // receiver gains in one step, for dp = receiver's level - giver's level (each clipped at 0).
 double darcy_transfer(const EnergyParams& params, double dt, double area, double dp, double length);
 
+// Reusable scratch of absorb_energy: the sources that may reach a group of cells and, per
+// source, kept current as cells drain it, its content ratio C_t / C_t0, its largest offer C_t r
+// and the squared distance from a group's box beyond which it offers nothing.
+struct AbsorptionScratch {
+  std::vector<std::uint32_t> candidates;
+  std::vector<double> ratio, peak, limit;
+};
+
 // Cell by cell in creation order: light while sensed > level, then nutrient from each source in
 // order whose available nutrient at the cell's centre exceeds its level (drained at once).
-// `candidates` is reusable scratch (the sources that may reach a group of cells).
 void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiology& bio,
-                   std::vector<NutrientSource>& sources, std::vector<std::uint32_t>& candidates);
+                   std::vector<NutrientSource>& sources, AbsorptionScratch& scratch);
 // The same with its own scratch.
 void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiology& bio,
                    std::vector<NutrientSource>& sources);

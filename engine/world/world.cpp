@@ -32,7 +32,7 @@ void World::step() {
   ++steps_;
   // 2. Sensing, 3. energy, 4. morphogen emitters from the last behaviour phase's emissions.
   sense();
-  absorb_energy(params_, cells_, bio_, sources_, absorb_candidates_);
+  absorb_energy(params_, cells_, bio_, sources_, absorption_scratch_);
   exchange_energy(params_, contacts_, bio_);
   morphogens_.rebuild(cells_.position, bio_.emission);
   // 5. GRN inputs (and the division axes of cells whose growth started last step).

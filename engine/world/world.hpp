@@ -14,6 +14,7 @@
 #include "engine/mechanics/contact.hpp"
 #include "engine/mechanics/physics.hpp"
 #include "engine/world/cell_biology.hpp"
+#include "engine/world/energy.hpp"
 #include "engine/world/light.hpp"
 #include "engine/world/morphogens.hpp"
 #include "engine/world/nutrient_sources.hpp"
@@ -74,7 +75,7 @@ class World {
   MorphogenField morphogens_;
   LightScratch light_scratch_;
   ContactAdjacency adjacency_;
-  std::vector<std::uint32_t> absorb_candidates_;
+  AbsorptionScratch absorption_scratch_;
   std::vector<std::size_t> due_;
   std::vector<std::uint8_t> keep_;
 };
