@@ -12,14 +12,21 @@ namespace benthic {
 
 double membrane_distance(std::size_t cell, const Vec3& u, const CellStore& cells,
                          const std::vector<Contact>& contacts, const ContactAdjacency& adjacency) {
-  double distance = cells.radius[cell];
-  for (std::uint32_t p = adjacency.begin(cell); p < adjacency.end(cell); ++p) {
-    const Contact& c = contacts[adjacency.contact[p]];
-    const bool is_a = c.a == cell;
-    const double cosine = (is_a ? c.normal : Vec3(-c.normal)).dot(u);
-    if (cosine > 0) distance = std::min(distance, (is_a ? c.plane_a : c.plane_b) / cosine);
+  std::vector<MembranePlane> planes;
+  for (std::uint32_t p = adjacency.begin(cell); p < adjacency.end(cell); ++p)
+    planes.push_back(membrane_plane(contacts[adjacency.contact[p]], cell));
+  return membrane_distance(cells.radius[cell], planes, u);
+}
+
+std::span<const MembranePlane> ContactSearch::planes_of(std::uint32_t i,
+                                                        const std::vector<Contact>& contacts) {
+  const std::uint32_t first = adjacency_.begin(i), last = adjacency_.end(i);
+  if (!planes_gathered_[i]) {
+    for (std::uint32_t p = first; p < last; ++p)
+      planes_[p] = membrane_plane(contacts[adjacency_.contact[p]], i);
+    planes_gathered_[i] = 1;
   }
-  return distance;
+  return {planes_.data() + first, last - first};
 }
 
 double ContactSearch::drift(const CellStore& cells, std::size_t i) const {
@@ -147,6 +154,8 @@ void ContactSearch::find_new_contacts(const CellStore& cells, std::vector<Contac
   // or in contact already).
   constexpr std::uint32_t kNoMark = UINT32_MAX;
   partner_mark_.assign(n, kNoMark);
+  planes_.resize(adjacency_.contact.size());
+  planes_gathered_.assign(n, 0);
   for (std::uint32_t i = 0; i < n; ++i) {
     const std::uint32_t first = row_offset_[i], last = row_offset_[i + 1];
     if (first == last) continue;
@@ -164,9 +173,10 @@ void ContactSearch::find_new_contacts(const CellStore& cells, std::vector<Contac
       const Vec3 u = d > kCoincidentDistance ? Vec3(delta / d) : Vec3::UnitY();
       // j's membrane distance is at most R_j, and the test is monotonic in it: when even R_j
       // cannot make the pair touch, j's planes need not be read.
-      const double membrane_i = membrane_distance(i, u, cells, contacts, adjacency_);
+      const double membrane_i = membrane_distance(radius_i, planes_of(i, contacts), u);
       if (tolerance > 0 && !(d < tolerance * (membrane_i + cells.radius[j]))) continue;
-      const double membranes = membrane_i + membrane_distance(j, -u, cells, contacts, adjacency_);
+      const double membranes =
+          membrane_i + membrane_distance(cells.radius[j], planes_of(j, contacts), -u);
       if (d < tolerance * membranes) found_.emplace_back(i, j);
     }
   }

@@ -1,6 +1,8 @@
 // The search for new contacts after integration (SPEC.md §3.2, phase 6e of the step).
 #pragma once
 
+#include <algorithm>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -11,8 +13,31 @@
 
 namespace benthic {
 
-// The distance from a cell's centre to its membrane along the unit vector u: R_d, cut short by
-// the cell's existing contact planes.
+// One of a cell's contact planes as the cell sees it: the unit normal toward the partner and the
+// plane's distance from the cell's centre.
+struct MembranePlane {
+  Vec3 normal;
+  double distance;
+};
+
+// The plane of contact c as its cell `cell` (c.a or c.b) sees it.
+inline MembranePlane membrane_plane(const Contact& c, std::size_t cell) {
+  return c.a == cell ? MembranePlane{c.normal, c.plane_a} : MembranePlane{-c.normal, c.plane_b};
+}
+
+// The distance from a cell's centre to its membrane along the unit vector u: its radius R_d, cut
+// short by its contact planes.
+inline double membrane_distance(double radius, std::span<const MembranePlane> planes,
+                                const Vec3& u) {
+  double distance = radius;
+  for (const MembranePlane& plane : planes) {
+    const double cosine = plane.normal.dot(u);
+    if (cosine > 0) distance = std::min(distance, plane.distance / cosine);
+  }
+  return distance;
+}
+
+// The same for cell `cell` with the planes of its contacts in `adjacency`.
 double membrane_distance(std::size_t cell, const Vec3& u, const CellStore& cells,
                          const std::vector<Contact>& contacts, const ContactAdjacency& adjacency);
 
@@ -56,6 +81,8 @@ class ContactSearch {
   // The candidate pairs as rows: the higher cells of cell i's pairs are
   // row_partner_[row_offset_[i], row_offset_[i + 1]).
   void group_candidates_by_lower_cell(std::size_t n);
+  // The contact planes of cell i, gathered from the contacts on first use in a search.
+  std::span<const MembranePlane> planes_of(std::uint32_t i, const std::vector<Contact>& contacts);
 
   UniformGrid grid_;
   ContactAdjacency adjacency_;
@@ -67,7 +94,9 @@ class ContactSearch {
   std::vector<double> drift_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> found_;
   std::vector<std::uint32_t> row_offset_, row_partner_, row_fill_;
-  std::vector<std::uint32_t> partner_mark_;  // partner_mark_[j] == i: j is in contact with i
+  std::vector<std::uint32_t> partner_mark_;    // partner_mark_[j] == i: j is in contact with i
+  std::vector<MembranePlane> planes_;          // per adjacency entry, valid where gathered
+  std::vector<std::uint8_t> planes_gathered_;  // per cell
   std::vector<std::uint32_t> new_index_;
   std::size_t adjacency_contacts_ = 0;  // contacts in adjacency_
   std::size_t rebuilds_ = 0;
