@@ -31,11 +31,7 @@ double box_reach_limit(double rk, double reach2, bool reach_exponent_one) {
 // box_reach_limit). Rounding is monotonic, so no cell's squared distance to the source is below
 // the box's.
 bool may_reach(const Vec3& at, const Vec3& lo, const Vec3& hi, double limit) {
-  const double gx = std::max(0.0, std::max(lo.x() - at.x(), at.x() - hi.x()));
-  const double gy = std::max(0.0, std::max(lo.y() - at.y(), at.y() - hi.y()));
-  const double gz = std::max(0.0, std::max(lo.z() - at.z(), at.z() - hi.z()));
-  const double box_d2 = gx * gx + gy * gy + gz * gz;
-  return !(box_d2 > limit);  // NaN: a candidate
+  return !(box_distance_sq(lo, hi, at.x(), at.y(), at.z()) > limit);  // NaN: a candidate
 }
 
 }  // namespace

@@ -70,15 +70,22 @@ void shade_dense(const LightParams& params, std::span<const Vec3> positions,
                  std::span<double> sensed, const Coverage& coverage, LightScratch& scratch) {
   const std::int64_t min_x = coverage.min_x, min_z = coverage.min_z;
   const std::int64_t width = coverage.max_z - min_z;
-  scratch.owners.assign(static_cast<std::size_t>((coverage.max_x - min_x) * width), kNoCell);
+  const auto columns = static_cast<std::size_t>((coverage.max_x - min_x) * width);
+  scratch.owners.assign(columns, kNoCell);
+  // The owner's height beside its index, so that the depth test needs no lookup of the owner's
+  // position; -inf where there is none (every footprint's height is finite, above lit_above).
+  scratch.owner_height.assign(columns, -std::numeric_limits<double>::infinity());
   std::uint32_t* owners = scratch.owners.data();
+  double* heights = scratch.owner_height.data();
   for (const auto& f : scratch.footprints) {
     const double height = positions[f.cell].y();
     for (std::int64_t x = f.x0; x < f.x1; ++x) {
-      std::uint32_t* row = owners + (x - min_x) * width;
-      for (std::int64_t z = f.z0 - min_z; z < f.z1 - min_z; ++z) {
-        const std::uint32_t owner = row[z];
-        if (owner == kNoCell || positions[owner].y() < height) row[z] = f.cell;
+      const std::int64_t row = (x - min_x) * width;
+      for (std::int64_t z = row + f.z0 - min_z; z < row + f.z1 - min_z; ++z) {
+        if (heights[z] < height) {
+          owners[z] = f.cell;
+          heights[z] = height;
+        }
       }
     }
   }

@@ -29,6 +29,7 @@ struct LightScratch {
   };
   std::vector<Footprint> footprints;
   std::vector<std::uint32_t> owners;  // dense path: the highest cell of each column, or none
+  std::vector<double> owner_height;   // dense path: its height (-inf for none)
   std::vector<Claim> claims;          // sparse path
 };
 

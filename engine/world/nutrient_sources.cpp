@@ -33,13 +33,6 @@ constexpr std::size_t kSenseGroup = 32;
 constexpr double kSenseCell = 64.0;
 constexpr double kReachMargin = 1.001;
 
-double box_distance_sq(const Vec3& lo, const Vec3& hi, double x, double y, double z) {
-  const double gx = std::max({0.0, lo.x() - x, x - hi.x()});
-  const double gy = std::max({0.0, lo.y() - y, y - hi.y()});
-  const double gz = std::max({0.0, lo.z() - z, z - hi.z()});
-  return gx * gx + gy * gy + gz * gz;
-}
-
 // Differences of f at point +- step along x, y, z, normalised; zero when all are 0.
 template <class Field>
 Vec3 normalised_central_difference(const Vec3& point, double step, const Field& f) {
@@ -195,12 +188,13 @@ void NutrientField::sense(std::span<const Vec3> positions, std::span<double> sen
   for (std::size_t first = 0; first < order_.size(); first += kSenseGroup) {
     const std::size_t count = std::min(kSenseGroup, order_.size() - first);
     group_.clear();
-    for (std::size_t g = first; g < first + count; ++g) group_.push_back(positions[order_[g].second]);
+    for (std::size_t g = first; g < first + count; ++g)
+      group_.push_back(positions[order_[g].second]);
     collect_candidates(group_);
     for (std::size_t g = first; g < first + count; ++g) {
       const std::uint32_t i = order_[g].second;
-      sensed[i] = reach_exponent_ == 1 ? sum_candidates<1>(positions[i])
-                                       : sum_candidates<2>(positions[i]);
+      sensed[i] =
+          reach_exponent_ == 1 ? sum_candidates<1>(positions[i]) : sum_candidates<2>(positions[i]);
     }
   }
 }

@@ -9,6 +9,8 @@
 // distance R_t0 / (r kappa)^(1/e) grows (SPEC's formula, the 2016 code's behaviour).
 #pragma once
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstdint>
 #include <span>
@@ -49,6 +51,16 @@ inline double nutrient_offer(double distance_sq, double content, double ratio,
 inline double nutrient_distance_sq(double ax, double ay, double az, const Vec3& b) {
   const double dx = ax - b.x(), dy = ay - b.y(), dz = az - b.z();
   return dx * dx + dy * dy + dz * dz;
+}
+
+// The squared distance from the point (x, y, z) to the box [lo, hi] (0 inside). Written with
+// two-argument max (maxsd), not max({...}), which loops over an initializer list; the same values
+// for finite coordinates.
+inline double box_distance_sq(const Vec3& lo, const Vec3& hi, double x, double y, double z) {
+  const double gx = std::max(0.0, std::max(lo.x() - x, x - hi.x()));
+  const double gy = std::max(0.0, std::max(lo.y() - y, y - hi.y()));
+  const double gz = std::max(0.0, std::max(lo.z() - z, z - hi.z()));
+  return gx * gx + gy * gy + gz * gz;
 }
 
 // A_s(point, kappa) of one source: what absorption reads, source by source (SPEC §4).
