@@ -7,6 +7,10 @@ project(benthic VERSION 0.1.0 LANGUAGES C CXX)  # C is needed by find_package(HD
 option(BENTHIC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(BENTHIC_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(BENTHIC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The instruction set of the cluster's oldest node, e.g. x86-64-v3 (AVX2): passed as -march. The
+# default (empty) is the portable x86-64 baseline. See docs/benchmarks.md for what it gains and
+# how to check that results stay the same to the bit (run the test suite in that build).
+set(BENTHIC_ARCH "" CACHE STRING "Target instruction set passed as -march (empty: portable)")
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -18,6 +22,9 @@ endif()
 
 # Bit-exact results: no fused multiply-add contraction, whatever the optimiser prefers.
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers -ffp-contract=off)
+if(BENTHIC_ARCH)
+  add_compile_options(-march=${BENTHIC_ARCH})
+endif()
 if(BENTHIC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
