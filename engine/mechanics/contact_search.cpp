@@ -29,6 +29,24 @@ std::span<const MembranePlane> ContactSearch::planes_of(std::uint32_t i,
   return {planes_.data() + first, last - first};
 }
 
+namespace {
+
+// Whether d < tolerance * (m + other_radius) for the membrane distance m of a cell with `radius`
+// and `planes` along u, that is, for R and for every plane's distance along u (m is their
+// minimum): decided plane by plane, stopping at the first that fails.
+bool could_touch(double d, double tolerance, double radius, std::span<const MembranePlane> planes,
+                 const Vec3& u, double other_radius) {
+  if (!(d < tolerance * (radius + other_radius))) return false;
+  for (const MembranePlane& plane : planes) {
+    const double cosine = plane.normal.dot(u);
+    // >= rather than !(<): a NaN distance fails neither, as std::min passes over it in m.
+    if (cosine > 0 && d >= tolerance * (plane.distance / cosine + other_radius)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 double ContactSearch::drift(const CellStore& cells, std::size_t i) const {
   return (cells.position[i] - reference_position_[i]).norm() +
          std::abs(cells.radius[i] - reference_radius_[i]);
@@ -172,9 +190,13 @@ void ContactSearch::find_new_contacts(const CellStore& cells, std::vector<Contac
       const double d = std::sqrt(d2);
       const Vec3 u = d > kCoincidentDistance ? Vec3(delta / d) : Vec3::UnitY();
       // j's membrane distance is at most R_j, and the test is monotonic in it: when even R_j
-      // cannot make the pair touch, j's planes need not be read.
-      const double membrane_i = membrane_distance(radius_i, planes_of(i, contacts), u);
-      if (tolerance > 0 && !(d < tolerance * (membrane_i + cells.radius[j]))) continue;
+      // cannot make the pair touch, j's planes need not be read. The same holds for each of the
+      // values whose minimum is i's membrane distance (rounding is monotonic): the first that
+      // fails the test rejects the pair, and the rest need not be computed.
+      const std::span<const MembranePlane> planes_i = planes_of(i, contacts);
+      if (tolerance > 0 && !could_touch(d, tolerance, radius_i, planes_i, u, cells.radius[j]))
+        continue;
+      const double membrane_i = membrane_distance(radius_i, planes_i, u);
       const double membranes =
           membrane_i + membrane_distance(cells.radius[j], planes_of(j, contacts), -u);
       if (d < tolerance * membranes) found_.emplace_back(i, j);
