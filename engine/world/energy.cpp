@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "engine/core/same_bits.hpp"
+
 namespace benthic {
 
 double darcy_transfer(const EnergyParams& params, double dt, double area, double dp,
@@ -60,17 +62,32 @@ void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiolog
   const auto peak_offer = [&](const NutrientSource& s, double rk) {
     return inverse > 0 && s.initial > 0 ? s.content * rk : std::numeric_limits<double>::infinity();
   };
-  // Per source, kept current as cells drain it: the ratio, the peak and the box limit.
+  // Per source, kept current as cells drain it: the ratio, the peak and the box limit, derived
+  // from the content and initial content they were computed from (kept beside them, so that
+  // only sources that changed since the last call are derived again).
   const auto refresh = [&](std::uint32_t k) {
     const NutrientSource& s = sources[k];
     ratio[k] = s.content / s.initial;
     peak[k] = peak_offer(s, ratio[k]);
     limit[k] = box_reach_limit(ratio[k], reach2, reach_exponent_one);
+    scratch.derived_from[k] = {s.content, s.initial};
   };
+  const bool same_world =
+      scratch.derived_from.size() == sources.size() && same_bits(scratch.reach2, reach2) &&
+      same_bits(scratch.inverse, inverse) && scratch.reach_exponent_one == reach_exponent_one;
   ratio.resize(sources.size());
   peak.resize(sources.size());
   limit.resize(sources.size());
-  for (std::uint32_t k = 0; k < sources.size(); ++k) refresh(k);
+  scratch.derived_from.resize(sources.size());
+  scratch.reach2 = reach2;
+  scratch.inverse = inverse;
+  scratch.reach_exponent_one = reach_exponent_one;
+  for (std::uint32_t k = 0; k < sources.size(); ++k) {
+    const auto& [content, initial] = scratch.derived_from[k];
+    if (!same_world || !same_bits(content, sources[k].content) ||
+        !same_bits(initial, sources[k].initial))
+      refresh(k);
+  }
   const std::size_t n = cells.size();
   for (std::size_t first = 0; first < n; first += kAbsorbGroup) {
     const std::size_t last = std::min(n, first + kAbsorbGroup);

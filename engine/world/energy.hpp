@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "engine/core/world_params.hpp"
@@ -22,6 +23,10 @@ double darcy_transfer(const EnergyParams& params, double dt, double area, double
 struct AbsorptionScratch {
   std::vector<std::uint32_t> candidates;
   std::vector<double> ratio, peak, limit;
+  // What they were derived from: (content, initial content) per source, and the reach.
+  std::vector<std::pair<double, double>> derived_from;
+  double reach2 = 0, inverse = 0;
+  bool reach_exponent_one = false;
 };
 
 // Cell by cell in creation order: light while sensed > level, then nutrient from each source in

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/core/same_bits.hpp"
+
 namespace benthic {
 namespace {
 
@@ -100,10 +102,21 @@ NutrientField::NutrientField(const NutrientParams& params)
 
 void NutrientField::update(std::span<const NutrientSource> sources) {
   const std::size_t n = sources.size();
+  // Only the sources that changed since the last update are derived again (absorption drains a
+  // few of them per step; their positions never change, but are compared all the same).
+  const bool same_sources = derived_from_.size() == n;
   x_.resize(n), y_.resize(n), z_.resize(n), content_.resize(n), ratio_.resize(n);
   reach_sq_.resize(n);
+  derived_from_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const NutrientSource& s = sources[i];
+    NutrientSource& seen = derived_from_[i];
+    if (same_sources && same_bits(seen.content, s.content) && same_bits(seen.initial, s.initial) &&
+        same_bits(seen.position.x(), s.position.x()) &&
+        same_bits(seen.position.y(), s.position.y()) &&
+        same_bits(seen.position.z(), s.position.z()))
+      continue;
+    seen = s;
     x_[i] = s.position.x(), y_[i] = s.position.y(), z_[i] = s.position.z();
     // A source with nothing to give gets content and ratio 0: it then offers max(0, 0) = 0
     // without a branch in the loop.

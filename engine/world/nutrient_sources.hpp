@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/core/positive_part.hpp"
 #include "engine/core/vec.hpp"
 #include "engine/core/world_params.hpp"
 
@@ -54,12 +55,12 @@ inline double nutrient_distance_sq(double ax, double ay, double az, const Vec3& 
 }
 
 // The squared distance from the point (x, y, z) to the box [lo, hi] (0 inside). Written with
-// two-argument max (maxsd), not max({...}), which loops over an initializer list; the same values
-// for finite coordinates.
+// two-argument max and positive_part (maxsd, no branch), not max({0, ...}), which loops over an
+// initializer list; the same values for finite coordinates.
 inline double box_distance_sq(const Vec3& lo, const Vec3& hi, double x, double y, double z) {
-  const double gx = std::max(0.0, std::max(lo.x() - x, x - hi.x()));
-  const double gy = std::max(0.0, std::max(lo.y() - y, y - hi.y()));
-  const double gz = std::max(0.0, std::max(lo.z() - z, z - hi.z()));
+  const double gx = positive_part(std::max(lo.x() - x, x - hi.x()));
+  const double gy = positive_part(std::max(lo.y() - y, y - hi.y()));
+  const double gz = positive_part(std::max(lo.z() - z, z - hi.z()));
   return gx * gx + gy * gy + gz * gz;
 }
 
@@ -112,7 +113,8 @@ class NutrientField {
   // Per source, the squared distance beyond which it offers exactly 0 at kappa = 1 (with a
   // safety margin); negative for a source with nothing to give.
   std::vector<double> reach_sq_;
-  std::vector<std::uint32_t> candidates_;  // sources that may reach the current group of cells
+  std::vector<NutrientSource> derived_from_;  // the sources as update() last derived them
+  std::vector<std::uint32_t> candidates_;     // sources that may reach the current group of cells
   std::vector<std::pair<std::uint64_t, std::uint32_t>> order_;  // cells below sense_below, by place
   std::vector<Vec3> group_;                                     // positions of the current group
 };
