@@ -17,6 +17,9 @@ namespace {
 
 // Consecutive cells absorb against one list of candidate sources.
 constexpr std::size_t kAbsorbGroup = 32;
+// Sources that reach no farther than this many R_t0 are found through the source index's
+// buckets; the others (drained far below their initial content) are visited for every group.
+constexpr double kNearReach = 1.5;
 
 // The squared distance from a box beyond which a source offers nothing, with a wide margin (1e-3
 // relative, against the 1e-9 of the per-cell cutoff), so that every cell in a box farther away
@@ -63,14 +66,15 @@ void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiolog
     return inverse > 0 && s.initial > 0 ? s.content * rk : std::numeric_limits<double>::infinity();
   };
   // Per source, kept current as cells drain it: the ratio, the peak and the box limit, derived
-  // from the content and initial content they were computed from (kept beside them, so that
-  // only sources that changed since the last call are derived again).
+  // from the source as it was (kept beside them, so that only sources that changed since the
+  // last call are derived again), and its reach in the source index.
   const auto refresh = [&](std::uint32_t k) {
     const NutrientSource& s = sources[k];
     ratio[k] = s.content / s.initial;
     peak[k] = peak_offer(s, ratio[k]);
     limit[k] = box_reach_limit(ratio[k], reach2, reach_exponent_one);
-    scratch.derived_from[k] = {s.content, s.initial};
+    scratch.derived_from[k] = s;
+    scratch.index.set_reach(k, limit[k]);
   };
   const bool same_world =
       scratch.derived_from.size() == sources.size() && same_bits(scratch.reach2, reach2) &&
@@ -82,11 +86,19 @@ void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiolog
   scratch.reach2 = reach2;
   scratch.inverse = inverse;
   scratch.reach_exponent_one = reach_exponent_one;
+  bool moved = !same_world;
   for (std::uint32_t k = 0; k < sources.size(); ++k) {
-    const auto& [content, initial] = scratch.derived_from[k];
-    if (!same_world || !same_bits(content, sources[k].content) ||
-        !same_bits(initial, sources[k].initial))
-      refresh(k);
+    const NutrientSource& seen = scratch.derived_from[k];
+    const NutrientSource& s = sources[k];
+    if (same_world && same_source(seen, s)) continue;
+    moved |= !(same_bits(seen.position.x(), s.position.x()) &&
+               same_bits(seen.position.y(), s.position.y()) &&
+               same_bits(seen.position.z(), s.position.z()));
+    refresh(k);
+  }
+  if (moved) {
+    scratch.index.build(sources, kNearReach * params.nutrient.reach);
+    for (std::uint32_t k = 0; k < sources.size(); ++k) scratch.index.set_reach(k, limit[k]);
   }
   const std::size_t n = cells.size();
   for (std::size_t first = 0; first < n; first += kAbsorbGroup) {
@@ -106,11 +118,15 @@ void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiolog
     candidates.clear();
     if (any) {
       const bool finite_box = lo.allFinite() && hi.allFinite();
-      for (std::uint32_t k = 0; k < sources.size(); ++k) {
+      const auto consider = [&](std::uint32_t k) {
         const NutrientSource& s = sources[k];
-        if (s.content <= 0) continue;  // skipped by every cell below
+        if (s.content <= 0) return;  // skipped by every cell below
         if (!finite_box || may_reach(s.position, lo, hi, limit[k])) candidates.push_back(k);
-      }
+      };
+      if (finite_box)
+        scratch.index.for_each_candidate(lo, hi, consider);
+      else
+        for (std::uint32_t k = 0; k < sources.size(); ++k) consider(k);
     }
     for (std::size_t i = first; i < last; ++i) {
       const double area = cells.free_area[i];

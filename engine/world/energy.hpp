@@ -2,7 +2,6 @@
 #pragma once
 
 #include <cstdint>
-#include <utility>
 #include <vector>
 
 #include "engine/core/world_params.hpp"
@@ -10,6 +9,7 @@
 #include "engine/mechanics/contact.hpp"
 #include "engine/world/cell_biology.hpp"
 #include "engine/world/nutrient_sources.hpp"
+#include "engine/world/source_index.hpp"
 
 namespace benthic {
 
@@ -23,10 +23,11 @@ double darcy_transfer(const EnergyParams& params, double dt, double area, double
 struct AbsorptionScratch {
   std::vector<std::uint32_t> candidates;
   std::vector<double> ratio, peak, limit;
-  // What they were derived from: (content, initial content) per source, and the reach.
-  std::vector<std::pair<double, double>> derived_from;
+  // What they were derived from: the sources as they were, and the reach.
+  std::vector<NutrientSource> derived_from;
   double reach2 = 0, inverse = 0;
   bool reach_exponent_one = false;
+  SourceIndex index;  // the sources that may reach a group's box
 };
 
 // Cell by cell in creation order: light while sensed > level, then nutrient from each source in

@@ -34,6 +34,9 @@ constexpr std::size_t kSenseGroup = 32;
 // The side of the cells of space that order the sensing cells into groups (a speed knob only).
 constexpr double kSenseCell = 64.0;
 constexpr double kReachMargin = 1.001;
+// Sources that reach no farther than this many R_t0 are found through the source index's
+// buckets, the others (drained far below their initial content) are visited for every group.
+constexpr double kNearReach = 1.5;
 
 // Differences of f at point +- step along x, y, z, normalised; zero when all are 0.
 template <class Field>
@@ -98,24 +101,25 @@ NutrientField::NutrientField(const NutrientParams& params)
       sense_below_(params.sense_below),
       gradient_kappa_(params.gradient_kappa),
       gradient_step_(params.gradient_step),
-      reach_exponent_(params.reach_exponent) {}
+      reach_exponent_(params.reach_exponent),
+      near_reach_(kNearReach * params.reach) {}
 
 void NutrientField::update(std::span<const NutrientSource> sources) {
   const std::size_t n = sources.size();
   // Only the sources that changed since the last update are derived again (absorption drains a
   // few of them per step; their positions never change, but are compared all the same).
   const bool same_sources = derived_from_.size() == n;
+  bool moved = !same_sources;
   x_.resize(n), y_.resize(n), z_.resize(n), content_.resize(n), ratio_.resize(n);
   reach_sq_.resize(n);
   derived_from_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const NutrientSource& s = sources[i];
     NutrientSource& seen = derived_from_[i];
-    if (same_sources && same_bits(seen.content, s.content) && same_bits(seen.initial, s.initial) &&
-        same_bits(seen.position.x(), s.position.x()) &&
-        same_bits(seen.position.y(), s.position.y()) &&
-        same_bits(seen.position.z(), s.position.z()))
-      continue;
+    if (same_sources && same_source(seen, s)) continue;
+    moved |= !(same_bits(seen.position.x(), s.position.x()) &&
+               same_bits(seen.position.y(), s.position.y()) &&
+               same_bits(seen.position.z(), s.position.z()));
     seen = s;
     x_[i] = s.position.x(), y_[i] = s.position.y(), z_[i] = s.position.z();
     // A source with nothing to give gets content and ratio 0: it then offers max(0, 0) = 0
@@ -128,6 +132,12 @@ void NutrientField::update(std::span<const NutrientSource> sources) {
     const double zero_power = 1.0 / (inverse_reach_power_ * ratio_[i]);  // d^e at the zero
     const double zero_sq = reach_exponent_ == 1 ? zero_power * zero_power : zero_power;
     reach_sq_[i] = empty ? -1.0 : zero_sq * kReachMargin + 1.0;
+    index_.set_reach(static_cast<std::uint32_t>(i), reach_sq_[i]);
+  }
+  if (moved) {
+    index_.build(derived_from_, near_reach_);
+    for (std::size_t i = 0; i < n; ++i)
+      index_.set_reach(static_cast<std::uint32_t>(i), reach_sq_[i]);
   }
 }
 
@@ -164,9 +174,9 @@ void NutrientField::collect_candidates(std::span<const Vec3> group) {
   Vec3 lo = group[0], hi = group[0];
   for (const Vec3& p : group) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
   candidates_.clear();
-  for (std::size_t i = 0; i < x_.size(); ++i)
-    if (box_distance_sq(lo, hi, x_[i], y_[i], z_[i]) <= reach_sq_[i])
-      candidates_.push_back(static_cast<std::uint32_t>(i));
+  index_.for_each_candidate(lo, hi, [&](std::uint32_t i) {
+    if (box_distance_sq(lo, hi, x_[i], y_[i], z_[i]) <= reach_sq_[i]) candidates_.push_back(i);
+  });
 }
 
 double NutrientField::available(const Vec3& point, double kappa) const {

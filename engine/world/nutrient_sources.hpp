@@ -20,14 +20,10 @@
 #include "engine/core/positive_part.hpp"
 #include "engine/core/vec.hpp"
 #include "engine/core/world_params.hpp"
+#include "engine/world/nutrient_source.hpp"
+#include "engine/world/source_index.hpp"
 
 namespace benthic {
-
-struct NutrientSource {
-  Vec3 position;
-  double content;  // C_t, drained by absorption
-  double initial;  // C_t0
-};
 
 // The world generator of SPEC §2.2: source 0 at the seed with content Q_n, then N_s - 1 sources
 // drawn from std::mt19937(seed mod 2^32), each from three uniforms in the order z, y, x.
@@ -114,6 +110,8 @@ class NutrientField {
   // safety margin); negative for a source with nothing to give.
   std::vector<double> reach_sq_;
   std::vector<NutrientSource> derived_from_;  // the sources as update() last derived them
+  double near_reach_;                         // the source index's bucket side
+  SourceIndex index_;                         // the sources that may reach a group's box
   std::vector<std::uint32_t> candidates_;     // sources that may reach the current group of cells
   std::vector<std::pair<std::uint64_t, std::uint32_t>> order_;  // cells below sense_below, by place
   std::vector<Vec3> group_;                                     // positions of the current group

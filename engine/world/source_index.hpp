@@ -1,0 +1,65 @@
+// Which nutrient sources may reach a box of cells, without testing all of them for every box.
+// Sources never move, so they are placed once on a grid over (x, z) in buckets of a quarter of
+// `near_reach`, each source in every bucket that holds a point within near_reach of it. A source
+// whose reach (the squared distance beyond which it offers nothing, as its user computes it) is
+// at most near_reach^2 can only reach a box within near_reach of it: it is found through the
+// buckets the box overlaps. Sources that reach farther (drained ones: the zero distance grows as
+// the content ratio falls), those whose reach is not a number and those without a finite place
+// are "far" and visited for every box. The visit is in source order and covers every source that
+// may reach the box (a superset): users still apply their exact test, so their results do not
+// depend on the index.
+#pragma once
+
+#include <bit>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "engine/core/vec.hpp"
+#include "engine/world/nutrient_source.hpp"
+
+namespace benthic {
+
+class SourceIndex {
+ public:
+  // Buckets the sources by position; every source starts far. Build again when a position
+  // changes (the users compare them bit for bit).
+  void build(std::span<const NutrientSource> sources, double near_reach);
+
+  // Source k offers nothing beyond the squared distance reach2 (NaN: unknown). Ignored for a
+  // source the index was not built with (it is built again before it is used).
+  void set_reach(std::uint32_t k, double reach2) {
+    if (k / 64 >= far_.size()) return;
+    const std::uint64_t bit = std::uint64_t{1} << (k % 64);
+    if (reach2 <= near_reach2_)
+      far_[k / 64] &= ~bit;
+    else
+      far_[k / 64] |= bit;
+  }
+
+  // Calls visit(k), k increasing, for every source that may reach the box [lo, hi] (and some
+  // that do not).
+  template <class F>
+  void for_each_candidate(const Vec3& lo, const Vec3& hi, F&& visit);
+
+ private:
+  void gather(const Vec3& lo, const Vec3& hi);
+
+  double origin_x_ = 0, origin_z_ = 0, inverse_side_ = 1, near_reach2_ = 0;
+  std::int64_t nx_ = 1, nz_ = 1;
+  std::size_t words_ = 0;                // 64-bit words per source set
+  std::vector<std::uint64_t> bucket_;    // the sources of each bucket, nx_ * nz_ sets
+  std::vector<std::uint64_t> far_;       // the far sources
+  std::vector<std::uint64_t> homeless_;  // sources without a finite place
+  std::vector<std::uint64_t> gathered_;
+};
+
+template <class F>
+void SourceIndex::for_each_candidate(const Vec3& lo, const Vec3& hi, F&& visit) {
+  gather(lo, hi);
+  for (std::size_t w = 0; w < words_; ++w)
+    for (std::uint64_t bits = gathered_[w]; bits != 0; bits &= bits - 1)
+      visit(static_cast<std::uint32_t>(w * 64 + static_cast<std::size_t>(std::countr_zero(bits))));
+}
+
+}  // namespace benthic
