@@ -91,9 +91,7 @@ void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiolog
     const NutrientSource& seen = scratch.derived_from[k];
     const NutrientSource& s = sources[k];
     if (same_world && same_source(seen, s)) continue;
-    moved |= !(same_bits(seen.position.x(), s.position.x()) &&
-               same_bits(seen.position.y(), s.position.y()) &&
-               same_bits(seen.position.z(), s.position.z()));
+    moved |= !same_place(seen, s);
     refresh(k);
   }
   if (moved) {

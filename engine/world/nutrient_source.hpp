@@ -19,5 +19,9 @@ inline bool same_source(const NutrientSource& a, const NutrientSource& b) {
   static_assert(sizeof(NutrientSource) == 5 * sizeof(double));
   return std::memcmp(&a, &b, sizeof(NutrientSource)) == 0;
 }
+// Whether they are at the same place, to the bit.
+inline bool same_place(const NutrientSource& a, const NutrientSource& b) {
+  return std::memcmp(a.position.data(), b.position.data(), 3 * sizeof(double)) == 0;
+}
 
 }  // namespace benthic

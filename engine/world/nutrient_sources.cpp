@@ -6,8 +6,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "engine/core/same_bits.hpp"
-
 namespace benthic {
 namespace {
 
@@ -117,9 +115,7 @@ void NutrientField::update(std::span<const NutrientSource> sources) {
     const NutrientSource& s = sources[i];
     NutrientSource& seen = derived_from_[i];
     if (same_sources && same_source(seen, s)) continue;
-    moved |= !(same_bits(seen.position.x(), s.position.x()) &&
-               same_bits(seen.position.y(), s.position.y()) &&
-               same_bits(seen.position.z(), s.position.z()));
+    moved |= !same_place(seen, s);
     seen = s;
     x_[i] = s.position.x(), y_[i] = s.position.y(), z_[i] = s.position.z();
     // A source with nothing to give gets content and ratio 0: it then offers max(0, 0) = 0
