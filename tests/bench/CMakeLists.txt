@@ -6,3 +6,9 @@ foreach(src ${bench_sources})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE jobs benchmark::benchmark benchmark::benchmark_main)
 endforeach()
+
+# Instruction-count drivers for valgrind's callgrind (plain programs; see their first lines).
+foreach(name instructions_world_step instructions_small_organisms)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE engine)
+endforeach()
