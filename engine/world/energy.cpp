@@ -76,28 +76,17 @@ void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiolog
     scratch.derived_from[k] = s;
     scratch.index.set_reach(k, limit[k]);
   };
-  const bool same_world =
-      scratch.derived_from.size() == sources.size() && same_bits(scratch.reach2, reach2) &&
-      same_bits(scratch.inverse, inverse) && scratch.reach_exponent_one == reach_exponent_one;
+  const bool same_world = same_bits(scratch.reach2, reach2) &&
+                          same_bits(scratch.inverse, inverse) &&
+                          scratch.reach_exponent_one == reach_exponent_one;
   ratio.resize(sources.size());
   peak.resize(sources.size());
   limit.resize(sources.size());
-  scratch.derived_from.resize(sources.size());
   scratch.reach2 = reach2;
   scratch.inverse = inverse;
   scratch.reach_exponent_one = reach_exponent_one;
-  bool moved = !same_world;
-  for (std::uint32_t k = 0; k < sources.size(); ++k) {
-    const NutrientSource& seen = scratch.derived_from[k];
-    const NutrientSource& s = sources[k];
-    if (same_world && same_source(seen, s)) continue;
-    moved |= !same_place(seen, s);
-    refresh(k);
-  }
-  if (moved) {
-    scratch.index.build(sources, kNearReach * params.nutrient.reach);
-    for (std::uint32_t k = 0; k < sources.size(); ++k) scratch.index.set_reach(k, limit[k]);
-  }
+  if (derive_changed_sources(sources, scratch.derived_from, !same_world, refresh))
+    scratch.index.build(sources, kNearReach * params.nutrient.reach, limit);
   const std::size_t n = cells.size();
   for (std::size_t first = 0; first < n; first += kAbsorbGroup) {
     const std::size_t last = std::min(n, first + kAbsorbGroup);

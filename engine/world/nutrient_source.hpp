@@ -1,7 +1,10 @@
 // One nutrient source in the ground (SPEC.md §2.2): where it is, what it holds, what it held.
 #pragma once
 
+#include <cstdint>
 #include <cstring>
+#include <span>
+#include <vector>
 
 #include "engine/core/vec.hpp"
 
@@ -22,6 +25,27 @@ inline bool same_source(const NutrientSource& a, const NutrientSource& b) {
 // Whether they are at the same place, to the bit.
 inline bool same_place(const NutrientSource& a, const NutrientSource& b) {
   return std::memcmp(a.position.data(), b.position.data(), 3 * sizeof(double)) == 0;
+}
+
+// For a cache of values derived from sources: calls derive(k) for every source that differs, to
+// the bit, from the one `seen` holds for it (for every source when `all`, or when their number
+// changed), after recording it in `seen`. Returns whether a source was added or moved, so that
+// an index over their places must be built again.
+template <class Derive>
+bool derive_changed_sources(std::span<const NutrientSource> sources,
+                            std::vector<NutrientSource>& seen, bool all, Derive&& derive) {
+  all = all || seen.size() != sources.size();
+  bool moved = all;
+  seen.resize(sources.size());
+  for (std::uint32_t k = 0; k < sources.size(); ++k) {
+    if (!all) {
+      if (same_source(seen[k], sources[k])) continue;
+      moved = moved || !same_place(seen[k], sources[k]);
+    }
+    seen[k] = sources[k];
+    derive(k);
+  }
+  return moved;
 }
 
 }  // namespace benthic

@@ -104,19 +104,12 @@ NutrientField::NutrientField(const NutrientParams& params)
 
 void NutrientField::update(std::span<const NutrientSource> sources) {
   const std::size_t n = sources.size();
-  // Only the sources that changed since the last update are derived again (absorption drains a
-  // few of them per step; their positions never change, but are compared all the same).
-  const bool same_sources = derived_from_.size() == n;
-  bool moved = !same_sources;
   x_.resize(n), y_.resize(n), z_.resize(n), content_.resize(n), ratio_.resize(n);
   reach_sq_.resize(n);
-  derived_from_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
+  // Only the sources that changed since the last update are derived again (absorption drains a
+  // few of them per step; their positions never change, but are compared all the same).
+  const bool moved = derive_changed_sources(sources, derived_from_, false, [&](std::uint32_t i) {
     const NutrientSource& s = sources[i];
-    NutrientSource& seen = derived_from_[i];
-    if (same_sources && same_source(seen, s)) continue;
-    moved |= !same_place(seen, s);
-    seen = s;
     x_[i] = s.position.x(), y_[i] = s.position.y(), z_[i] = s.position.z();
     // A source with nothing to give gets content and ratio 0: it then offers max(0, 0) = 0
     // without a branch in the loop.
@@ -128,13 +121,9 @@ void NutrientField::update(std::span<const NutrientSource> sources) {
     const double zero_power = 1.0 / (inverse_reach_power_ * ratio_[i]);  // d^e at the zero
     const double zero_sq = reach_exponent_ == 1 ? zero_power * zero_power : zero_power;
     reach_sq_[i] = empty ? -1.0 : zero_sq * kReachMargin + 1.0;
-    index_.set_reach(static_cast<std::uint32_t>(i), reach_sq_[i]);
-  }
-  if (moved) {
-    index_.build(derived_from_, near_reach_);
-    for (std::size_t i = 0; i < n; ++i)
-      index_.set_reach(static_cast<std::uint32_t>(i), reach_sq_[i]);
-  }
+    index_.set_reach(i, reach_sq_[i]);
+  });
+  if (moved) index_.build(sources, near_reach_, reach_sq_);
 }
 
 template <int kExponent>

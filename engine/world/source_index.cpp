@@ -19,7 +19,13 @@ std::int64_t bucket_coordinate(double v, std::int64_t n) {
 
 }  // namespace
 
-void SourceIndex::build(std::span<const NutrientSource> sources, double near_reach) {
+void SourceIndex::build(std::span<const NutrientSource> sources, double near_reach,
+                        std::span<const double> reach2) {
+  place(sources, near_reach);
+  for (std::uint32_t k = 0; k < sources.size(); ++k) set_reach(k, reach2[k]);
+}
+
+void SourceIndex::place(std::span<const NutrientSource> sources, double near_reach) {
   words_ = (sources.size() + 63) / 64;
   near_reach2_ = near_reach * near_reach;
   double min_x = 0, max_x = 0, min_z = 0, max_z = 0;

@@ -22,9 +22,10 @@ namespace benthic {
 
 class SourceIndex {
  public:
-  // Buckets the sources by position; every source starts far. Build again when a position
-  // changes (the users compare them bit for bit).
-  void build(std::span<const NutrientSource> sources, double near_reach);
+  // Buckets the sources by position, with reach2[k] the reach of source k (see set_reach).
+  // Build again when a position changes (the users compare them bit for bit).
+  void build(std::span<const NutrientSource> sources, double near_reach,
+             std::span<const double> reach2);
 
   // Source k offers nothing beyond the squared distance reach2 (NaN: unknown). Ignored for a
   // source the index was not built with (it is built again before it is used).
@@ -43,6 +44,8 @@ class SourceIndex {
   void for_each_candidate(const Vec3& lo, const Vec3& hi, F&& visit);
 
  private:
+  // The buckets, every source far.
+  void place(std::span<const NutrientSource> sources, double near_reach);
   void gather(const Vec3& lo, const Vec3& hi);
 
   double origin_x_ = 0, origin_z_ = 0, inverse_side_ = 1, near_reach2_ = 0;

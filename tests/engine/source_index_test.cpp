@@ -27,7 +27,7 @@ TEST(SourceIndex, VisitsEverySourceWithinReachInSourceOrder) {
   const std::vector<NutrientSource> sources = generate_nutrient_sources(params);
   const double reach = params.nutrient.reach;
   SourceIndex index;
-  index.build(sources, 1.5 * reach);
+  index.build(sources, 1.5 * reach, std::vector<double>(sources.size(), 0.0));
   RandomStream rng(7, Purpose::test);
   std::vector<double> reach2(sources.size());
   for (int trial = 0; trial < 300; ++trial) {
@@ -67,8 +67,7 @@ TEST(SourceIndex, AnyBoxThatIsNotFiniteGetsEverySource) {
   const std::vector<NutrientSource> sources =
       generate_nutrient_sources(world_params(Preset::paper));
   SourceIndex index;
-  index.build(sources, 360.0);
-  for (std::uint32_t k = 0; k < sources.size(); ++k) index.set_reach(k, 100.0);
+  index.build(sources, 360.0, std::vector<double>(sources.size(), 100.0));
   const double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(visited(index, Vec3{nan, 0, 0}, Vec3{0, 0, 0}).size(), sources.size());
   const double inf = std::numeric_limits<double>::infinity();
@@ -79,8 +78,7 @@ TEST(SourceIndex, WithoutAGridEverySourceIsVisited) {
   std::vector<NutrientSource> sources(70, NutrientSource{Vec3::Zero(), 1.0, 1.0});
   sources[3].position.x() = std::numeric_limits<double>::infinity();  // no finite extent
   SourceIndex index;
-  index.build(sources, 100.0);
-  for (std::uint32_t k = 0; k < sources.size(); ++k) index.set_reach(k, 1.0);
+  index.build(sources, 100.0, std::vector<double>(sources.size(), 1.0));
   EXPECT_EQ(visited(index, Vec3::Constant(5000), Vec3::Constant(5001)).size(), sources.size());
 }
 
@@ -88,8 +86,7 @@ TEST(SourceIndex, ASourceWithoutAFinitePlaceIsVisitedForEveryBox) {
   std::vector<NutrientSource> sources = generate_nutrient_sources(world_params(Preset::paper));
   sources[3].position.x() = std::numeric_limits<double>::quiet_NaN();
   SourceIndex index;
-  index.build(sources, 360.0);
-  for (std::uint32_t k = 0; k < sources.size(); ++k) index.set_reach(k, 1.0);  // all near
+  index.build(sources, 360.0, std::vector<double>(sources.size(), 1.0));  // all near
   const std::vector<std::uint32_t> got = visited(index, Vec3{5000, 0, 5000}, Vec3{5001, 1, 5001});
   EXPECT_TRUE(std::binary_search(got.begin(), got.end(), 3u));
 }
