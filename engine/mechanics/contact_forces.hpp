@@ -15,14 +15,10 @@ namespace benthic {
 // already has a real adhesion with its partner, else 0; alpha is the smaller answer.
 double adhesion_coefficient(bool solid_a, bool solid_b, bool was_real_adhesion);
 
-void apply_contact_forces(CellStore& cells, std::vector<Contact>& contacts,
-                          const WorldParams& params);
-
-// apply_contact_forces, then what compute_volumes(with_area = false) and compute_free_areas
-// would give right after it (V with the new planes and radii, A minus the new disks), in one pass
-// over the contacts. The same operations in the same order per cell, so the same bits. Neither
-// reads what update_pressures_and_radii changes except the radius (V), so Physics::step calls
-// this in place of the three.
+// The forces of every contact, and with them V (with the new planes and radii) and the free
+// areas (A minus the new disks) of every cell, in one pass over the contacts: V and the free
+// areas read only the planes, disks and radii, which are final once a contact is updated, and
+// A, which the pressure and radius update after this does not change.
 void apply_contact_forces_and_measure(CellStore& cells, std::vector<Contact>& contacts,
                                       const WorldParams& params);
 

@@ -15,8 +15,8 @@ void Physics::step(const WorldParams& params, CellStore& cells, std::vector<Cont
   const bool delayed = params.environment.delay_external_forces;
   const bool threshold_on_total = params.environment.threshold_sees == ThresholdSees::total;
 
-  // 6a: V and A from the planes of the previous contact update; forces reset.
-  compute_volumes(cells, contacts, params, /*with_area=*/true);
+  // 6a: A from the planes of the previous contact update (V follows in 6c); forces reset.
+  compute_areas(cells, contacts, params);
   for (std::size_t i = 0; i < cells.size(); ++i) {
     cells.force[i] = cells.applied_force[i];
     if (delayed) cells.force[i] += cells.queued_force[i];
@@ -26,8 +26,8 @@ void Physics::step(const WorldParams& params, CellStore& cells, std::vector<Cont
   apply_water_forces(cells, params);
   if (!threshold_on_total) apply_ground_threshold(cells, params);
   // 6c: every contact; 6d: V with the new planes (A is not recomputed) and the free areas, in
-  // the same pass (compute_volumes(with_area = false) and compute_free_areas, fused: the free
-  // areas read only A and the new disks, which the pressures and radii below do not change).
+  // the same pass over the contacts (the free areas read only A and the new disks, which the
+  // pressures and radii below do not change).
   apply_contact_forces_and_measure(cells, contacts, params);
   // 6d: pressure, radius, integration.
   update_pressures_and_radii(cells, params);

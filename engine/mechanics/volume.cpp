@@ -6,39 +6,17 @@
 
 namespace benthic {
 
-void compute_volumes(CellStore& cells, const std::vector<Contact>& contacts,
-                     const WorldParams& params, bool with_area) {
+void compute_areas(CellStore& cells, const std::vector<Contact>& contacts,
+                   const WorldParams& params) {
   const std::size_t n = cells.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    cells.volume[i] = sphere_volume(cells.radius[i]);
-    if (with_area) cells.area[i] = sphere_area(cells.radius[i]);
-  }
+  for (std::size_t i = 0; i < n; ++i) cells.area[i] = sphere_area(cells.radius[i]);
   for (const Contact& c : contacts) {
-    const double ha = cap_height(cells.radius[c.a], c.plane_a);
-    const double hb = cap_height(cells.radius[c.b], c.plane_b);
-    cells.volume[c.a] -= cap_volume(cells.radius[c.a], ha);
-    cells.volume[c.b] -= cap_volume(cells.radius[c.b], hb);
-    if (with_area) {
-      cells.area[c.a] -= cap_area_loss(ha);
-      cells.area[c.b] -= cap_area_loss(hb);
-    }
+    cells.area[c.a] -= cap_area_loss(cap_height(cells.radius[c.a], c.plane_a));
+    cells.area[c.b] -= cap_area_loss(cap_height(cells.radius[c.b], c.plane_b));
   }
-  const double min_v = params.mechanics.min_volume_fraction;
   const double min_a = params.mechanics.min_area_fraction;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double r = cells.rest_radius[i];
-    cells.volume[i] = std::max(cells.volume[i], min_v * sphere_volume(r));
-    if (with_area) cells.area[i] = std::max(cells.area[i], min_a * sphere_area(r));
-  }
-}
-
-void compute_free_areas(CellStore& cells, const std::vector<Contact>& contacts) {
-  for (std::size_t i = 0; i < cells.size(); ++i) cells.free_area[i] = cells.area[i];
-  for (const Contact& c : contacts) {
-    cells.free_area[c.a] -= c.disk_area;
-    cells.free_area[c.b] -= c.disk_area;
-  }
-  for (double& a : cells.free_area) a = std::max(a, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    cells.area[i] = std::max(cells.area[i], min_a * sphere_area(cells.rest_radius[i]));
 }
 
 void update_pressures_and_radii(CellStore& cells, const WorldParams& params) {
