@@ -1,6 +1,7 @@
 #include "engine/world/nutrient_sources.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -143,14 +144,14 @@ double NutrientField::sum(const Vec3& point, double kappa) const {
 }
 
 template <int kExponent>
-double NutrientField::sum_candidates(const Vec3& point) const {
+double NutrientField::sum_candidates(const Vec3& point, double kappa) const {
   double total = 0.0;
   for (const std::uint32_t i : candidates_) {
     const double d2 = nutrient_distance_sq(x_[i], y_[i], z_[i], point);
-    // Beyond reach_sq the source offers exactly 0, and adding +0 to the sum (never negative)
-    // changes nothing: skip the rest of the formula.
+    // Beyond reach_sq the source offers exactly 0 (at kappa >= 1), and adding +0 to the sum
+    // (never negative) changes nothing: skip the rest of the formula.
     if (d2 > reach_sq_[i]) continue;
-    total += nutrient_offer<kExponent>(d2, content_[i], ratio_[i], inverse_reach_power_, 1.0);
+    total += nutrient_offer<kExponent>(d2, content_[i], ratio_[i], inverse_reach_power_, kappa);
   }
   return total;
 }
@@ -201,15 +202,32 @@ void NutrientField::sense(std::span<const Vec3> positions, std::span<double> sen
     collect_candidates(group_);
     for (std::size_t g = first; g < first + count; ++g) {
       const std::uint32_t i = order_[g].second;
-      sensed[i] =
-          reach_exponent_ == 1 ? sum_candidates<1>(positions[i]) : sum_candidates<2>(positions[i]);
+      sensed[i] = reach_exponent_ == 1 ? sum_candidates<1>(positions[i], 1.0)
+                                       : sum_candidates<2>(positions[i], 1.0);
     }
   }
 }
 
-Vec3 NutrientField::gradient(const Vec3& point) const {
-  return normalised_central_difference(
-      point, gradient_step_, [&](const Vec3& p) { return available(p, gradient_kappa_); });
+Vec3 NutrientField::gradient(const Vec3& point) {
+  // The sum at each sample point over the sources that can reach the box of the six samples:
+  // the others offer exactly 0 there, as in sense(). reach_sq_ is the zero distance at kappa = 1;
+  // a larger kappa only brings the zero nearer, so for kappa >= 1 it still bounds every source
+  // that offers anything. Otherwise (and for a non-finite point) every source is summed.
+  if (!(gradient_kappa_ >= 1.0) || !point.allFinite())
+    return normalised_central_difference(
+        point, gradient_step_, [&](const Vec3& p) { return available(p, gradient_kappa_); });
+  std::array<Vec3, 6> samples;
+  for (int axis = 0; axis < 3; ++axis) {
+    samples[2 * axis] = samples[2 * axis + 1] = point;
+    samples[2 * axis][axis] += gradient_step_;
+    samples[2 * axis + 1][axis] -= gradient_step_;
+  }
+  collect_candidates(samples);
+  return normalised_central_difference(point, gradient_step_, [&](const Vec3& p) {
+    if (p.y() > sense_below_) return 0.0;
+    return reach_exponent_ == 1 ? sum_candidates<1>(p, gradient_kappa_)
+                                : sum_candidates<2>(p, gradient_kappa_);
+  });
 }
 
 Vec3 nutrient_gradient(const NutrientParams& params, std::span<const NutrientSource> sources,

@@ -90,13 +90,13 @@ class NutrientField {
   // point +- gradient_step along x, y, z; the zero vector when every difference is 0. The
   // division axis is dn_axis_sign times this (the caller applies the sign). It reads the
   // snapshot: after absorption has drained sources, update() first (or use nutrient_gradient).
-  Vec3 gradient(const Vec3& point) const;
+  Vec3 gradient(const Vec3& point);
 
  private:
   template <int kExponent>
   double sum(const Vec3& point, double kappa) const;
   template <int kExponent>
-  double sum_candidates(const Vec3& point) const;
+  double sum_candidates(const Vec3& point, double kappa) const;
   void collect_candidates(std::span<const Vec3> group);
 
   double inverse_reach_power_;  // 1 / R_t0^e
