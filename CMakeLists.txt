@@ -11,6 +11,9 @@ option(BENTHIC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 # default (empty) is the portable x86-64 baseline. See docs/benchmarks.md for what it gains and
 # how to check that results stay the same to the bit (run the test suite in that build).
 set(BENTHIC_ARCH "" CACHE STRING "Target instruction set passed as -march (empty: portable)")
+# The hottest kernels (contact forces, GRN step) compiled twice, for the portable baseline and for
+# x86-64-v3, the loader picking what the CPU runs (engine/core/cpu_dispatch.hpp); same results.
+option(BENTHIC_CPU_DISPATCH "Compile the hottest kernels for x86-64 and x86-64-v3 as well" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -24,6 +27,9 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers -ffp-contract=off)
 if(BENTHIC_ARCH)
   add_compile_options(-march=${BENTHIC_ARCH})
+endif()
+if(NOT BENTHIC_CPU_DISPATCH)
+  add_compile_definitions(BENTHIC_NO_CPU_DISPATCH)
 endif()
 if(BENTHIC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)

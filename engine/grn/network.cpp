@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/core/cpu_dispatch.hpp"
+
 namespace benthic {
 
 namespace {
@@ -145,7 +147,7 @@ void GrnNetwork::step_cell(Eigen::Ref<Eigen::VectorXd> concentrations) const {
   update_targets(concentrations.data(), enhancing.data(), inhibiting.data());
 }
 
-void GrnNetwork::step_cells(Eigen::Ref<Eigen::MatrixXd> concentrations) const {
+BENTHIC_CPU_DISPATCH void GrnNetwork::step_cells(Eigen::Ref<Eigen::MatrixXd> concentrations) const {
   const Eigen::Index cells = concentrations.cols();
   const Eigen::Index stride = concentrations.outerStride();
   const int targets = target_count();

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "engine/core/cpu_dispatch.hpp"
 #include "engine/mechanics/contact_geometry.hpp"
 #include "engine/mechanics/contact_kernel.hpp"
 
@@ -29,9 +30,9 @@ namespace {
 // contact order (kept: how many contacts survive before `first`; survivors move down to it).
 // Flattened: GCC otherwise leaves the gathers as calls, and the lanes pass through memory.
 template <class T, bool kDamped>
-[[gnu::flatten]] void process_contacts(CellStore& cells, std::vector<Contact>& contacts,
-                                       std::size_t first, const ContactConstants& constants,
-                                       double real_threshold, std::size_t& kept) {
+[[gnu::flatten]] BENTHIC_CPU_DISPATCH void process_contacts(
+    CellStore& cells, std::vector<Contact>& contacts, std::size_t first,
+    const ContactConstants& constants, double real_threshold, std::size_t& kept) {
   constexpr int kLanes = Lanes<T>::count;
   const Contact* c[kLanes];
   double alpha[kLanes];
