@@ -1,7 +1,7 @@
 // 3-vectors and quaternions of a lane type T (double, or DoublePair for two items at once), for
 // kernels written once for both. Every operation repeats, lane by lane, the operations of the
-// Eigen expression it stands for in the same order: v.dot(w) is (x x' + y y') + z z', v.norm()
-// the square root of v.dot(v), q * v is v + w uv + q.vec() x uv with uv = 2 (q.vec() x v)
+// Eigen expression it stands for in the same order: v.dot(w) is (x x' + y y') + z z' (see dot),
+// v.norm() the square root of v.dot(v), q * v is v + w uv + q.vec() x uv with uv = 2 (q.vec() x v)
 // (Eigen's Quaternion::_transformVector), so that results are Eigen's to the bit.
 #pragma once
 
@@ -44,9 +44,15 @@ Vec3Of<T> select(const M& mask, const Vec3Of<T>& if_set, const Vec3Of<T>& if_cle
   return {select(mask, if_set.x, if_clear.x), select(mask, if_set.y, if_clear.y),
           select(mask, if_set.z, if_clear.z)};
 }
+// Eigen sums a vectorised 3-vector reduction as (x + y) + z (a packet of two, then the rest) and
+// an unvectorised one as x + (y + z) (halves): follow whichever Eigen does in this build.
 template <class T>
 T dot(const Vec3Of<T>& a, const Vec3Of<T>& b) {
+#if defined(EIGEN_VECTORIZE)
   return (a.x * b.x + a.y * b.y) + a.z * b.z;
+#else
+  return a.x * b.x + (a.y * b.y + a.z * b.z);
+#endif
 }
 template <class T>
 T norm(const Vec3Of<T>& a) {

@@ -104,6 +104,11 @@ struct BitChecker {
   void same(const char* what, int lane, double got, double want, double a, double b = 0.0) {
     ++checks;
     if (bits(got) == bits(want)) return;
+    // With two NaN operands x86 returns the first operand's (quieted), and the compiler may swap
+    // the operands of a commutative + or * (an unoptimised build does): either NaN is right.
+    if (std::isnan(a) && std::isnan(b) && std::isnan(got) &&
+        (bits(got) == bits(a + 0.0) || bits(got) == bits(b + 0.0) || bits(got) == bits(want)))
+      return;
     if (++failures <= 20)
       ADD_FAILURE() << what << " lane " << lane << ": got " << describe(got) << ", scalar gives "
                     << describe(want) << " for a = " << describe(a) << ", b = " << describe(b);
