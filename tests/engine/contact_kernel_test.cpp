@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "bit_pattern.hpp"
 #include "engine/core/lane_vec.hpp"
 #include "engine/core/world_params.hpp"
 #include "engine/mechanics/contact.hpp"
@@ -25,17 +26,6 @@
 
 namespace benthic {
 namespace {
-
-std::uint64_t bits(double v) {
-  return std::bit_cast<std::uint64_t>(v);
-}
-
-std::string describe(double v) {
-  char text[64];
-  std::snprintf(text, sizeof text, "0x%016llx (%.17g)", static_cast<unsigned long long>(bits(v)),
-                v);
-  return text;
-}
 
 // Counts bit mismatches; reports the first few in full (the rest would only flood the log).
 struct BitChecker {

@@ -16,19 +16,10 @@
 #include <string>
 #include <vector>
 
+#include "bit_pattern.hpp"
+
 namespace benthic {
 namespace {
-
-std::uint64_t bits(double v) {
-  return std::bit_cast<std::uint64_t>(v);
-}
-
-std::string describe(double v) {
-  char text[64];
-  std::snprintf(text, sizeof text, "0x%016llx (%.17g)", static_cast<unsigned long long>(bits(v)),
-                v);
-  return text;
-}
 
 // Through a volatile, so that the compiler cannot fold the scalar reference at compile time (its
 // folding need not give the NaN payloads the hardware gives).
