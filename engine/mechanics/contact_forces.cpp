@@ -1,8 +1,6 @@
 #include "engine/mechanics/contact_forces.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <numbers>
 
 #include "engine/core/cpu_dispatch.hpp"
 #include "engine/mechanics/contact_geometry.hpp"

@@ -187,7 +187,7 @@ TEST(DoublePair, ComparisonsMatchScalarAndAreFalseWithNaN) {
   for_all_pairs([&](double a0, double b0, double a1, double b1) {
     const DoublePair a(a0, a1), b(b0, b1);
     const double a_[] = {a0, a1}, b_[] = {b0, b1};
-    const PairMask less = a<b, less_equal = a <= b, greater = a> b;
+    const PairMask less = (a < b), less_equal = (a <= b), greater = (a > b);
     for (int l = 0; l < 2; ++l) {
       check.same("a < b", l, lane(less, l), a_[l] < b_[l], a_[l], b_[l]);
       check.same("a <= b", l, lane(less_equal, l), a_[l] <= b_[l], a_[l], b_[l]);
