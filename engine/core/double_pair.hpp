@@ -42,9 +42,13 @@ inline bool lane(bool m, int) {
 // ---- two lanes ----------------------------------------------------------------------------------
 #if defined(__SSE2__)
 
-// A per-lane truth value: all bits set or clear, as SSE2's comparisons give it.
+// A per-lane truth value: all bits set or clear, as SSE2's comparisons give it. Comparisons and
+// selects are GCC/Clang generic vector operations on the intrinsics' types: the compiler then
+// sees the whole mask and emits a blend where the function's target has one (x86-64-v3, see
+// BENTHIC_CPU_DISPATCH), and/andnot/or on plain SSE2. Either is the same per-lane choice.
+using PairBits = long long __attribute__((vector_size(2 * sizeof(long long))));
 struct PairMask {
-  __m128d bits;
+  PairBits bits;
 };
 
 struct DoublePair {
@@ -72,17 +76,16 @@ struct DoublePair {
     return DoublePair(_mm_xor_pd(a.v, _mm_set1_pd(-0.0)));
   }
   // Ordered comparisons: false in a lane where either value is NaN, as in scalar code.
-  friend PairMask operator<(DoublePair a, DoublePair b) { return {_mm_cmplt_pd(a.v, b.v)}; }
-  friend PairMask operator<=(DoublePair a, DoublePair b) { return {_mm_cmple_pd(a.v, b.v)}; }
-  friend PairMask operator>(DoublePair a, DoublePair b) { return {_mm_cmpgt_pd(a.v, b.v)}; }
+  friend PairMask operator<(DoublePair a, DoublePair b) { return {a.v < b.v}; }
+  friend PairMask operator<=(DoublePair a, DoublePair b) { return {a.v <= b.v}; }
+  friend PairMask operator>(DoublePair a, DoublePair b) { return {a.v > b.v}; }
 };
 
 inline DoublePair select(PairMask mask, DoublePair if_set, DoublePair if_clear) {
-  return DoublePair(
-      _mm_or_pd(_mm_and_pd(mask.bits, if_set.v), _mm_andnot_pd(mask.bits, if_clear.v)));
+  return DoublePair(mask.bits ? if_set.v : if_clear.v);
 }
 inline PairMask both(PairMask a, PairMask b) {
-  return {_mm_and_pd(a.bits, b.bits)};
+  return {a.bits & b.bits};
 }
 // minpd(x, y) is x < y ? x : y, so std::min(a, b) = (b < a) ? b : a is minpd(b, a); likewise
 // std::max(a, b) = (a < b) ? b : a is maxpd(b, a) (maxpd(x, y) is x > y ? x : y).
@@ -99,7 +102,7 @@ inline double lane(DoublePair a, int l) {
   return l == 0 ? _mm_cvtsd_f64(a.v) : _mm_cvtsd_f64(_mm_unpackhi_pd(a.v, a.v));
 }
 inline bool lane(PairMask m, int l) {
-  return (_mm_movemask_pd(m.bits) >> l) & 1;
+  return m.bits[l] != 0;
 }
 
 #else  // no SSE2: two plain doubles, the same semantics lane by lane

@@ -26,7 +26,10 @@ namespace {
 
 // Contacts first .. first + lanes - 1 through the kernel, then applied one after the other in
 // contact order (kept: how many contacts survive before `first`; survivors move down to it).
+// Every field of a Contact is written here, so that a survivor needs no copy.
 // Flattened: GCC otherwise leaves the gathers as calls, and the lanes pass through memory.
+static_assert(sizeof(Contact) == 160, "process_contacts writes every field: add the new one there");
+
 template <class T, bool kDamped>
 [[gnu::flatten]] BENTHIC_CPU_DISPATCH void process_contacts(
     CellStore& cells, std::vector<Contact>& contacts, std::size_t first,
@@ -76,10 +79,15 @@ template <class T, bool kDamped>
   const ContactOutput<T> out = contact_kernel<T, kDamped>(in, constants);
 
   for (int l = 0; l < kLanes; ++l) {
-    Contact& ct = contacts[first + l];
+    // The cells came apart: the contact (and bond) ends.
+    if (lane(out.geometry.disk_radius2, l) <= 0) continue;
+    const std::uint32_t a = contacts[first + l].a, b = contacts[first + l].b;
+    // A survivor is written straight to its place among the kept (at or before its own; every
+    // field is rewritten, and no contact still to be read lies there).
+    Contact& ct = contacts[kept++];
+    ct.a = a;
+    ct.b = b;
     store_geometry(out.geometry, l, ct);
-    if (ct.disk_radius2 <= 0) continue;  // the cells came apart: the contact (and bond) ends
-    const std::uint32_t a = ct.a, b = ct.b;
     // V and the free areas over the kept contacts, in contact order.
     cells.volume[a] -= lane(out.cap_volume_a, l);
     cells.volume[b] -= lane(out.cap_volume_b, l);
@@ -102,8 +110,6 @@ template <class T, bool kDamped>
       cells.torque[a] += lane_vec(out.torque_a, l);
       cells.torque[b] -= lane_vec(out.torque_b, l);
     }
-    if (kept != first + l) contacts[kept] = ct;
-    ++kept;
   }
 }
 

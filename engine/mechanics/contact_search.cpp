@@ -47,9 +47,8 @@ bool could_touch(double d, double tolerance, double radius, std::span<const Memb
 
 }  // namespace
 
-double ContactSearch::drift(const CellStore& cells, std::size_t i) const {
-  return (cells.position[i] - reference_position_[i]).norm() +
-         std::abs(cells.radius[i] - reference_radius_[i]);
+double ContactSearch::movement(const CellStore& cells, std::size_t i) const {
+  return (cells.position[i] - reference_position_[i]).norm();
 }
 
 void ContactSearch::rebuild_candidates(const CellStore& cells) {
@@ -72,18 +71,21 @@ void ContactSearch::refresh_stale_cells(const CellStore& cells) {
   // Candidates of stale cells are found again: drop their old ones first.
   std::erase_if(candidates_,
                 [&](const auto& pair) { return stale_[pair.first] || stale_[pair.second]; });
-  // A grid of the current positions whose buckets exceed the largest reach tested below
-  // (margins are at most kSkin + kSkin / 2: an up-to-date cell drifted at most kSkin / 2), with
-  // room for rounding, so that every partner within reach lies in the adjacent buckets.
+  // A grid of the current positions whose buckets exceed the largest reach tested below, with
+  // room for rounding, so that every partner within reach lies in the adjacent buckets. An
+  // up-to-date partner's R + slack is max(R, rho) + movement, and it moved at most kSkin / 2.
   const double max_radius = *std::max_element(cells.radius.begin(), cells.radius.end());
-  grid_.rebuild(cells.position, (2.0 * max_radius + 1.5 * kSkin) * 1.01 + 1.0);
+  const double max_reference =
+      *std::max_element(reference_radius_.begin(), reference_radius_.end());
+  grid_.rebuild(cells.position,
+                (max_radius + std::max(max_radius, max_reference) + 1.5 * kSkin) * 1.01 + 1.0);
   for (std::uint32_t i = 0; i < n; ++i) {
     if (!stale_[i]) continue;
     grid_.for_each_near(cells.position[i], [&](std::uint32_t j) {
       if (j == i || (stale_[j] && j < i)) return;  // a stale pair is added once, by its lower cell
       // Both references are reset to now for a stale pair; an up-to-date partner keeps its own
-      // reference, so the margin covers its drift since.
-      const double margin = stale_[j] ? kSkin : kSkin + drift_[j];
+      // reference, so the margin covers its slack since.
+      const double margin = stale_[j] ? kSkin : kSkin + slack_[j];
       const double reach = cells.radius[i] + cells.radius[j] + margin;
       if ((cells.position[j] - cells.position[i]).squaredNorm() < reach * reach)
         candidates_.emplace_back(std::min(i, j), std::max(i, j));
@@ -148,11 +150,13 @@ void ContactSearch::find_new_contacts(const CellStore& cells, std::vector<Contac
   if (!rebuild) {
     // Daughters appended since are stale by birth; the others when they drifted too far.
     stale_.assign(n, 1);
-    drift_.assign(n, 0.0);
+    slack_.assign(n, 0.0);
     std::size_t stale_count = n - old_count;
     for (std::size_t i = 0; i < old_count; ++i) {
-      drift_[i] = drift(cells, i);
-      stale_[i] = 2.0 * drift_[i] > kSkin;
+      const double moved = movement(cells, i);
+      const double change = cells.radius[i] - reference_radius_[i];
+      stale_[i] = 2.0 * (moved + std::max(0.0, change)) > kSkin;
+      slack_[i] = moved + std::max(0.0, -change);
       stale_count += stale_[i];
     }
     if (stale_count * 4 > n)

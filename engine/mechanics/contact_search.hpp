@@ -41,13 +41,16 @@ inline double membrane_distance(double radius, std::span<const MembranePlane> pl
 double membrane_distance(std::size_t cell, const Vec3& u, const CellStore& cells,
                          const std::vector<Contact>& contacts, const ContactAdjacency& adjacency);
 
-// New contacts are looked for among candidate pairs (a Verlet list): the pairs closer than
-// R_a + R_b + skin when the list was built. Each cell keeps the position and radius it had when
-// its candidates were last found; a cell that has since moved or grown by more than skin / 2
-// ("stale", daughters included) gets its candidates found again, against every cell, with a
-// margin that covers the other cell's own drift. Then no pair outside the list can have come
-// within contact distance, so the search is exact. A full rebuild on the grid happens when many
-// cells are stale at once, or when the cells changed without `remove_cells` being told.
+// New contacts are looked for among candidate pairs (a Verlet list). Each cell keeps a reference:
+// the position P and radius rho it had when its candidates were last found; every pair outside
+// the list has |P_a - P_b| >= rho_a + rho_b + skin. A pair can only have come within contact
+// distance R_a + R_b if its cells' drifts (distance moved since the reference, plus growth
+// beyond rho: shrinking brings no one nearer) add up to more than skin. So a cell whose drift
+// exceeds skin / 2 ("stale", daughters included) gets its candidates found again, against every
+// cell, with a margin that keeps the invariant for the other cell's older reference (its
+// movement, plus its shrinkage below rho). Then the search is exact. A full rebuild on the grid
+// happens when many cells are stale at once, or when the cells changed without `remove_cells`
+// being told.
 class ContactSearch {
  public:
   // Appends, in (a, b) order, a contact for every pair of cells that is not yet in contact, whose
@@ -74,8 +77,8 @@ class ContactSearch {
   static constexpr double kSkin =
       12.0;  // world units; a speed knob only, results do not depend on it
 
-  // Movement plus growth of cell i since the list was built.
-  double drift(const CellStore& cells, std::size_t i) const;
+  // Distance cell i moved since its reference.
+  double movement(const CellStore& cells, std::size_t i) const;
   void rebuild_candidates(const CellStore& cells);
   void refresh_stale_cells(const CellStore& cells);
   // The candidate pairs as rows: the higher cells of cell i's pairs are
@@ -91,7 +94,9 @@ class ContactSearch {
   std::vector<Vec3> reference_position_;
   std::vector<double> reference_radius_;
   std::vector<std::uint8_t> stale_;
-  std::vector<double> drift_;
+  // Per up-to-date cell: its movement plus its shrinkage below its reference radius, which
+  // a stale partner's margin must cover.
+  std::vector<double> slack_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> found_;
   std::vector<std::uint32_t> row_offset_, row_partner_, row_fill_;
   std::vector<std::uint32_t> partner_mark_;    // partner_mark_[j] == i: j is in contact with i

@@ -1,17 +1,13 @@
 #include "engine/world/energy.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
+#include "engine/core/double_pair.hpp"
 #include "engine/core/same_bits.hpp"
 
 namespace benthic {
-
-double darcy_transfer(const EnergyParams& params, double dt, double area, double dp,
-                      double length) {
-  return -dt * params.permeability * area * dp /
-         std::max(1.0, params.viscosity * std::max(1.0, length));
-}
 
 namespace {
 
@@ -93,21 +89,28 @@ void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiolog
     // The candidates of a group: sources that may reach the box of its cells in the mud, with
     // the contents as the earlier groups left them. Only candidates are drained within the
     // group, so every other source still offers nothing to any of its cells.
+    // The lowest nutrient level among them, too: within a call peaks only fall and levels only
+    // rise, so a source whose peak is at or below it is skipped by every cell of the group
+    // (-inf when a level is NaN, which the per-cell test never skips on).
     Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
     bool any = false;
+    double lowest_level = std::numeric_limits<double>::infinity();
     for (std::size_t i = first; i < last; ++i) {
       const Vec3& at = cells.position[i];
       if (at.y() > sense_below) continue;
       lo = any ? Vec3(lo.cwiseMin(at)) : at;
       hi = any ? Vec3(hi.cwiseMax(at)) : at;
       any = true;
+      const double level = bio.nutrient[i];
+      lowest_level = std::isnan(level) ? -std::numeric_limits<double>::infinity()
+                                       : std::min(lowest_level, level);
     }
     candidates.clear();
     if (any) {
       const bool finite_box = lo.allFinite() && hi.allFinite();
       const auto consider = [&](std::uint32_t k) {
         const NutrientSource& s = sources[k];
-        if (s.content <= 0) return;  // skipped by every cell below
+        if (s.content <= 0 || peak[k] <= lowest_level) return;  // skipped by every cell below
         if (!finite_box || may_reach(s.position, lo, hi, limit[k])) candidates.push_back(k);
       };
       if (finite_box)
@@ -164,21 +167,22 @@ void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiolog
 
 void exchange_energy(const WorldParams& params, const std::vector<Contact>& contacts,
                      CellBiology& bio) {
-  // Nutrient, then light, per contact in one pass: each level only ever reads and writes its own
-  // array, so every value sees the same operations in the same order as two passes would do.
+  // Nutrient (lane 0) and light (lane 1) per contact in one pass: each level only ever reads and
+  // writes its own array, so every value sees the same operations in the same order as two
+  // passes would do.
   const double dt = params.world.dt;
   std::vector<double>& nutrient = bio.nutrient;
   std::vector<double>& light = bio.light;
+  const DoublePair zero(0.0);
   for (const Contact& c : contacts) {
     if (c.alpha <= params.adhesion.real_threshold) continue;
-    const double dp_n = std::max(0.0, nutrient[c.b]) - std::max(0.0, nutrient[c.a]);
-    const double flow_n = darcy_transfer(params.energy, dt, c.adhesion_area, dp_n, c.distance);
-    nutrient[c.a] -= flow_n;
-    nutrient[c.b] += flow_n;
-    const double dp_l = std::max(0.0, light[c.b]) - std::max(0.0, light[c.a]);
-    const double flow_l = darcy_transfer(params.energy, dt, c.adhesion_area, dp_l, c.distance);
-    light[c.a] -= flow_l;
-    light[c.b] += flow_l;
+    const DoublePair level_a(nutrient[c.a], light[c.a]), level_b(nutrient[c.b], light[c.b]);
+    const DoublePair dp = max_of(zero, level_b) - max_of(zero, level_a);
+    const DoublePair flow = darcy_transfer(params.energy, dt, c.adhesion_area, dp, c.distance);
+    nutrient[c.a] -= lane(flow, 0);
+    nutrient[c.b] += lane(flow, 0);
+    light[c.a] -= lane(flow, 1);
+    light[c.b] += lane(flow, 1);
   }
 }
 

@@ -1,6 +1,7 @@
 // Energy (SPEC.md §4): absorption of light and nutrient, Darcy exchange between adhering cells.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -15,7 +16,12 @@ namespace benthic {
 
 // Darcy's law as SPEC §4 writes it, Q = -dt k A dp / max(1, mu max(1, L)): the amount the
 // receiver gains in one step, for dp = receiver's level - giver's level (each clipped at 0).
-double darcy_transfer(const EnergyParams& params, double dt, double area, double dp, double length);
+// For a lane type T (double, or DoublePair: nutrient and light through one contact at once).
+template <class T>
+T darcy_transfer(const EnergyParams& params, double dt, double area, T dp, double length) {
+  return T(-dt * params.permeability * area) * dp /
+         T(std::max(1.0, params.viscosity * std::max(1.0, length)));
+}
 
 // Reusable scratch of absorb_energy: the sources that may reach a group of cells and, per
 // source, kept current as cells drain it, its content ratio C_t / C_t0, its largest offer C_t r

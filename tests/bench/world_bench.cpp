@@ -46,6 +46,9 @@ void BM_WorldStep(benchmark::State& state) {
   for (auto _ : state) {
     state.PauseTiming();
     World world = grown;
+    // A copy's vectors have no spare capacity, unlike those of a running world: the first step's
+    // reallocations (and page faults) belong to the copy, so they stay out of the timing.
+    world.step();
     state.ResumeTiming();
     for (int s = 0; s < kStepsPerCopy; ++s) {
       cell_steps += static_cast<double>(world.cell_count());
