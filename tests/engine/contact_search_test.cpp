@@ -54,6 +54,66 @@ TEST(ContactSearch, GridFindsExactlyTheBruteForcePairsOnRandomClouds) {
   }
 }
 
+// The three ways a kept candidate list could miss a pair, each built on purpose: two cells of
+// interest (0 and 1) and six far away, so that one stale cell refreshes the list instead of
+// rebuilding it. Radii are set by hand, skin = 12; the search runs with no contacts kept, so
+// the pair must be found once it touches.
+struct KeptListScene {
+  test::Scene s;
+  KeptListScene(double radius_0, double radius_1, const Vec3& at_1) {
+    s.add({0, 0, 0});
+    s.add(at_1);
+    for (int k = 0; k < 6; ++k) s.add({0, 5000.0 + 500.0 * k, 0});
+    s.cells.radius[0] = radius_0;
+    s.cells.radius[1] = radius_1;
+    search();
+  }
+  void search() {
+    s.contacts.clear();
+    s.settle_contacts();
+  }
+  bool touching_pair_found() {
+    search();
+    EXPECT_EQ(brute_force_pairs(s.cells, s.params.mechanics.contact_tolerance).count({0, 1}), 1u)
+        << "the scene is meant to make the pair touch";
+    return s.contacts.size() == 1 && s.contacts[0].a == 0 && s.contacts[0].b == 1;
+  }
+};
+
+TEST(ContactSearch, KeptListFindsAPairWhoseCellMovedAwayAndBackWithinHalfTheSkin) {
+  // 93 apart (R 40 + 40 + skin 12 = 92: not candidates). Cell 1 moves 5.5 away (up to date);
+  // cell 0 moves 7 (stale) to 95.7 from 1: its new candidates need 1's movement in the margin.
+  KeptListScene k(40, 40, {93, 0, 0});
+  k.s.cells.position[1] = {98.5, 0, 0};
+  k.s.cells.position[0] = {3, 6.4, 0};
+  k.search();
+  // Cell 1 comes back to 5.9 before its reference, cell 0 moves 5.9 toward it: 78.4 < 80 apart.
+  k.s.cells.position[1] = {87.1, 0, 0};
+  const Vec3 toward = (k.s.cells.position[1] - k.s.cells.position[0]).normalized();
+  k.s.cells.position[0] += 5.9 * toward;
+  EXPECT_TRUE(k.touching_pair_found());
+}
+
+TEST(ContactSearch, KeptListFindsAPairWhoseCellShrankAndGrewBack) {
+  // 103 apart with R 40 and 50 (102: not candidates). Cell 1 shrinks to 30 (up to date); cell 0
+  // moves 7 toward it (stale), 96 apart: its new candidates need 1's shrinkage in the margin.
+  KeptListScene k(40, 50, {103, 0, 0});
+  k.s.cells.radius[1] = 30;
+  k.s.cells.position[0] = {7, 0, 0};
+  k.search();
+  // Cell 1 grows back to 5.9 beyond its reference radius, cell 0 moves 5.9 on: 90.1 < 95.9.
+  k.s.cells.radius[1] = 55.9;
+  k.s.cells.position[0] = {12.9, 0, 0};
+  EXPECT_TRUE(k.touching_pair_found());
+}
+
+TEST(ContactSearch, KeptListFindsAPairWhoseCellGrewWithoutMoving) {
+  // 95 apart with R 40 + 40 (not candidates); cell 1 grows to 56 in place: 95 < 96.
+  KeptListScene k(40, 40, {95, 0, 0});
+  k.s.cells.radius[1] = 56;
+  EXPECT_TRUE(k.touching_pair_found());
+}
+
 TEST(ContactSearch, ExistingContactPlanesShortenTheMembraneDistance) {
   // Three cells in a row, the middle one already touching both: the outer two are within
   // R_a + R_b of each other only through the middle cell, and do not get a contact.
