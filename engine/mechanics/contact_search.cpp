@@ -79,15 +79,22 @@ void ContactSearch::refresh_stale_cells(const CellStore& cells) {
       *std::max_element(reference_radius_.begin(), reference_radius_.end());
   grid_.rebuild(cells.position,
                 (max_radius + std::max(max_radius, max_reference) + 1.5 * kSkin) * 1.01 + 1.0);
+  // Plain pointers, so that the appends do not make the compiler reload them (as above).
+  const Vec3* const position = cells.position.data();
+  const double* const radius = cells.radius.data();
+  const std::uint8_t* const stale = stale_.data();
+  const double* const slack = slack_.data();
   for (std::uint32_t i = 0; i < n; ++i) {
-    if (!stale_[i]) continue;
-    grid_.for_each_near(cells.position[i], [&](std::uint32_t j) {
-      if (j == i || (stale_[j] && j < i)) return;  // a stale pair is added once, by its lower cell
+    if (!stale[i]) continue;
+    const Vec3 position_i = position[i];
+    const double radius_i = radius[i];
+    grid_.for_each_near(position_i, [&](std::uint32_t j) {
+      if (j == i || (stale[j] && j < i)) return;  // a stale pair is added once, by its lower cell
       // Both references are reset to now for a stale pair; an up-to-date partner keeps its own
       // reference, so the margin covers its slack since.
-      const double margin = stale_[j] ? kSkin : kSkin + slack_[j];
-      const double reach = cells.radius[i] + cells.radius[j] + margin;
-      if ((cells.position[j] - cells.position[i]).squaredNorm() < reach * reach)
+      const double margin = stale[j] ? kSkin : kSkin + slack[j];
+      const double reach = radius_i + radius[j] + margin;
+      if ((position[j] - position_i).squaredNorm() < reach * reach)
         candidates_.emplace_back(std::min(i, j), std::max(i, j));
     });
   }
@@ -178,19 +185,25 @@ void ContactSearch::find_new_contacts(const CellStore& cells, std::vector<Contac
   partner_mark_.assign(n, kNoMark);
   planes_.resize(adjacency_.contact.size());
   planes_gathered_.assign(n, 0);
+  // Plain pointers: the loop's appends and plane gathers could otherwise alias them for the
+  // compiler, which would then reload every one per candidate.
+  const Vec3* const position = cells.position.data();
+  const double* const radius = cells.radius.data();
+  const std::uint32_t* const partner = row_partner_.data();
+  std::uint32_t* const mark = partner_mark_.data();
   for (std::uint32_t i = 0; i < n; ++i) {
     const std::uint32_t first = row_offset_[i], last = row_offset_[i + 1];
     if (first == last) continue;
     for (std::uint32_t p = adjacency_.begin(i); p < adjacency_.end(i); ++p)
-      partner_mark_[adjacency_.partner[p]] = i;
-    const Vec3 position_i = cells.position[i];
-    const double radius_i = cells.radius[i];
+      mark[adjacency_.partner[p]] = i;
+    const Vec3 position_i = position[i];
+    const double radius_i = radius[i];
     for (std::uint32_t q = first; q < last; ++q) {
-      const std::uint32_t j = row_partner_[q];
-      const Vec3 delta = cells.position[j] - position_i;
-      const double reach = radius_i + cells.radius[j];
+      const std::uint32_t j = partner[q];
+      const Vec3 delta = position[j] - position_i;
+      const double reach = radius_i + radius[j];
       const double d2 = delta.squaredNorm();
-      if ((d2 >= reach * reach) | (partner_mark_[j] == i)) continue;
+      if ((d2 >= reach * reach) | (mark[j] == i)) continue;
       const double d = std::sqrt(d2);
       const Vec3 u = d > kCoincidentDistance ? Vec3(delta / d) : Vec3::UnitY();
       // j's membrane distance is at most R_j, and the test is monotonic in it: when even R_j
@@ -198,11 +211,10 @@ void ContactSearch::find_new_contacts(const CellStore& cells, std::vector<Contac
       // values whose minimum is i's membrane distance (rounding is monotonic): the first that
       // fails the test rejects the pair, and the rest need not be computed.
       const std::span<const MembranePlane> planes_i = planes_of(i, contacts);
-      if (tolerance > 0 && !could_touch(d, tolerance, radius_i, planes_i, u, cells.radius[j]))
-        continue;
+      if (tolerance > 0 && !could_touch(d, tolerance, radius_i, planes_i, u, radius[j])) continue;
       const double membrane_i = membrane_distance(radius_i, planes_i, u);
       const double membranes =
-          membrane_i + membrane_distance(cells.radius[j], planes_of(j, contacts), -u);
+          membrane_i + membrane_distance(radius[j], planes_of(j, contacts), -u);
       if (d < tolerance * membranes) found_.emplace_back(i, j);
     }
   }

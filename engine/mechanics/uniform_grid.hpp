@@ -86,6 +86,9 @@ template <class F>
 void UniformGrid::for_each_near(const Vec3& p, F&& visit) const {
   const std::array<std::int64_t, 3> c = coordinates_of(p);
   const std::int64_t nx = dims_[0], ny = dims_[1], nz = dims_[2];
+  // Plain pointers: whatever visit writes, the compiler then need not reload them.
+  const std::uint32_t* const start = start_.data();
+  const std::uint32_t* const sorted = sorted_.data();
   for (std::int64_t z = std::max<std::int64_t>(c[2] - 1, 0); z <= std::min(c[2] + 1, nz - 1); ++z)
     for (std::int64_t y = std::max<std::int64_t>(c[1] - 1, 0); y <= std::min(c[1] + 1, ny - 1);
          ++y) {
@@ -93,8 +96,7 @@ void UniformGrid::for_each_near(const Vec3& p, F&& visit) const {
       const std::int64_t row = (z * ny + y) * nx;
       const std::int64_t x0 = std::max<std::int64_t>(c[0] - 1, 0);
       const std::int64_t x1 = std::min(c[0] + 1, nx - 1);
-      for (std::uint32_t q = start_[row + x0], e = start_[row + x1 + 1]; q < e; ++q)
-        visit(sorted_[q]);
+      for (std::uint32_t q = start[row + x0], e = start[row + x1 + 1]; q < e; ++q) visit(sorted[q]);
     }
 }
 

@@ -156,6 +156,25 @@ double NutrientField::sum_candidates(const Vec3& point, double kappa) const {
   return total;
 }
 
+template <int kExponent>
+DoublePair NutrientField::sum_candidates(const Vec3& a, const Vec3& b, double kappa) const {
+  const DoublePair ax(a.x(), b.x()), ay(a.y(), b.y()), az(a.z(), b.z());
+  const DoublePair zero(0.0);
+  DoublePair total(0.0);
+  for (const std::uint32_t i : candidates_) {
+    const DoublePair dx = DoublePair(x_[i]) - ax, dy = DoublePair(y_[i]) - ay,
+                     dz = DoublePair(z_[i]) - az;
+    const DoublePair d2 = dx * dx + dy * dy + dz * dz;  // nutrient_distance_sq, per lane
+    const DoublePair offer =
+        nutrient_offer<kExponent, DoublePair>(d2, DoublePair(content_[i]), DoublePair(ratio_[i]),
+                                              DoublePair(inverse_reach_power_), DoublePair(kappa));
+    // Where the one-point sum skips the source, this lane adds +0, which leaves a sum of
+    // non-negative terms (never -0) unchanged: the lanes are the one-point sums to the bit.
+    total = total + select(d2 > DoublePair(reach_sq_[i]), zero, offer);
+  }
+  return total;
+}
+
 void NutrientField::collect_candidates(std::span<const Vec3> group) {
   Vec3 lo = group[0], hi = group[0];
   for (const Vec3& p : group) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
@@ -200,7 +219,17 @@ void NutrientField::sense(std::span<const Vec3> positions, std::span<double> sen
     for (std::size_t g = first; g < first + count; ++g)
       group_.push_back(positions[order_[g].second]);
     collect_candidates(group_);
-    for (std::size_t g = first; g < first + count; ++g) {
+    // Two cells at a time, the last odd one alone.
+    std::size_t g = first;
+    for (; g + 2 <= first + count; g += 2) {
+      const std::uint32_t i = order_[g].second, j = order_[g + 1].second;
+      const DoublePair both_sums = reach_exponent_ == 1
+                                       ? sum_candidates<1>(positions[i], positions[j], 1.0)
+                                       : sum_candidates<2>(positions[i], positions[j], 1.0);
+      sensed[i] = lane(both_sums, 0);
+      sensed[j] = lane(both_sums, 1);
+    }
+    if (g < first + count) {
       const std::uint32_t i = order_[g].second;
       sensed[i] = reach_exponent_ == 1 ? sum_candidates<1>(positions[i], 1.0)
                                        : sum_candidates<2>(positions[i], 1.0);

@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/core/double_pair.hpp"
 #include "engine/core/positive_part.hpp"
 #include "engine/core/vec.hpp"
 #include "engine/core/world_params.hpp"
@@ -35,13 +36,14 @@ std::vector<NutrientSource> generate_nutrient_sources(const WorldParams& params)
 // A_s from the squared distance: the single formula behind every nutrient value, so that the
 // per-source and the summed paths agree to the bit (inline: absorption calls it per cell and
 // source).
-template <int kExponent>
-inline double nutrient_offer(double distance_sq, double content, double ratio,
-                             double inverse_reach_power, double kappa) {
-  const double distance_power = kExponent == 1 ? std::sqrt(distance_sq) : distance_sq;
-  const double reach_term = distance_power * inverse_reach_power * ratio * kappa;
-  const double offer = content * (1.0 - reach_term) * ratio;
-  return offer > 0.0 ? offer : 0.0;  // max(0, offer), written so that it compiles to maxsd
+// Written for a lane type T (double, or DoublePair: two cells' values at once, see
+// engine/core/double_pair.hpp); max_of(0, offer) is offer > 0 ? offer : 0 in every lane (maxsd).
+template <int kExponent, class T = double>
+inline T nutrient_offer(T distance_sq, T content, T ratio, T inverse_reach_power, T kappa) {
+  const T distance_power = kExponent == 1 ? sqrt_of(distance_sq) : distance_sq;
+  const T reach_term = distance_power * inverse_reach_power * ratio * kappa;
+  const T offer = content * (T(1.0) - reach_term) * ratio;
+  return max_of(T(0.0), offer);
 }
 
 // The squared distance every nutrient value uses, from a source at (ax, ay, az) to b.
@@ -97,6 +99,9 @@ class NutrientField {
   double sum(const Vec3& point, double kappa) const;
   template <int kExponent>
   double sum_candidates(const Vec3& point, double kappa) const;
+  // The same for two points at once, one per lane.
+  template <int kExponent>
+  DoublePair sum_candidates(const Vec3& a, const Vec3& b, double kappa) const;
   void collect_candidates(std::span<const Vec3> group);
 
   double inverse_reach_power_;  // 1 / R_t0^e
