@@ -127,17 +127,23 @@ void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiolog
       }
       const Vec3& at = cells.position[i];
       if (at.y() > sense_below) continue;  // nothing to absorb
+      // The cell's level, held here while only this loop changes it; plain pointers, which the
+      // writes below cannot make the compiler reload (the vectors are not resized in the loop).
+      double level = bio.nutrient[i];
+      const double* const peak_of = peak.data();
+      const double* const ratio_of = ratio.data();
+      NutrientSource* const source = sources.data();
       for (const std::uint32_t k : candidates) {
         // The offer never exceeds its peak C_t r (at d = 0; rounding is monotonic): a level at
         // or above the peak takes nothing, whatever the distance. Most candidates end here, so
         // this test comes first (the tests below only skip, so their order does not matter).
-        if (peak[k] <= bio.nutrient[i]) continue;
-        NutrientSource& s = sources[k];
+        if (peak_of[k] <= level) continue;
+        NutrientSource& s = source[k];
         if (s.content <= 0) continue;
         // Out of reach: (d / R)^e r >= 1 means the source offers 0. Tested on squares, with a
         // margin so that the borderline cases still go through the exact formula (the result is
         // the same bits as without this shortcut).
-        const double rk = ratio[k];  // s.content / s.initial
+        const double rk = ratio_of[k];  // s.content / s.initial
         const double d2 = (s.position - at).squaredNorm();
         const double scaled = reach_exponent_one ? d2 * rk * rk : d2 * rk;
         if (scaled >= reach2 * (1.0 + 1e-9)) continue;
@@ -154,13 +160,14 @@ void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiolog
           else
             offered = available_nutrient(params.nutrient, s, at, 1.0);  // throws
         }
-        if (offered <= bio.nutrient[i]) continue;
-        const double dp = std::max(0.0, bio.nutrient[i]) - std::max(0.0, offered);
+        if (offered <= level) continue;
+        const double dp = std::max(0.0, level) - std::max(0.0, offered);
         const double gained = darcy_transfer(e, dt, area, dp, e.absorption_length);
         s.content -= gained;
         refresh(k);
-        bio.nutrient[i] += gained;
+        level += gained;
       }
+      bio.nutrient[i] = level;
     }
   }
 }
