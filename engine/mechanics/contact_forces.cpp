@@ -24,12 +24,12 @@ void init_anchors(Contact& c, const CellStore& cells) {
 
 namespace {
 
+static_assert(sizeof(Contact) == 160, "process_contacts writes every field: add the new one there");
+
 // Contacts first .. first + lanes - 1 through the kernel, then applied one after the other in
 // contact order (kept: how many contacts survive before `first`; survivors move down to it).
 // Every field of a Contact is written here, so that a survivor needs no copy.
 // Flattened: GCC otherwise leaves the gathers as calls, and the lanes pass through memory.
-static_assert(sizeof(Contact) == 160, "process_contacts writes every field: add the new one there");
-
 template <class T, bool kDamped>
 [[gnu::flatten]] BENTHIC_CPU_DISPATCH void process_contacts(
     CellStore& cells, std::vector<Contact>& contacts, std::size_t first,
