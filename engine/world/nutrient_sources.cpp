@@ -245,13 +245,9 @@ Vec3 NutrientField::gradient(const Vec3& point) {
   if (!(gradient_kappa_ >= 1.0) || !point.allFinite())
     return normalised_central_difference(
         point, gradient_step_, [&](const Vec3& p) { return available(p, gradient_kappa_); });
-  std::array<Vec3, 6> samples;
-  for (int axis = 0; axis < 3; ++axis) {
-    samples[2 * axis] = samples[2 * axis + 1] = point;
-    samples[2 * axis][axis] += gradient_step_;
-    samples[2 * axis + 1][axis] -= gradient_step_;
-  }
-  collect_candidates(samples);
+  // The samples' box: each corner coordinate is a sample's (point[k] -+ step, rounded alike).
+  const Vec3 step = Vec3::Constant(gradient_step_);
+  collect_candidates(std::array<Vec3, 2>{point - step, point + step});
   return normalised_central_difference(point, gradient_step_, [&](const Vec3& p) {
     if (p.y() > sense_below_) return 0.0;
     return reach_exponent_ == 1 ? sum_candidates<1>(p, gradient_kappa_)
