@@ -2,7 +2,7 @@
 # Table of contents: one static library per module, dependencies pointing down only:
 #   jobs -> io -> evo -> engine   (engine and evo never see MPI or HDF5)
 cmake_minimum_required(VERSION 3.25)
-project(benthic VERSION 0.1.0 LANGUAGES C CXX)  # C is needed by find_package(HDF5 COMPONENTS C)
+project(benthic VERSION 0.2.0 LANGUAGES C CXX)  # C is needed by find_package(HDF5 COMPONENTS C)
 
 option(BENTHIC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(BENTHIC_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)

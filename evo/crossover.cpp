@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <numeric>
 #include <stdexcept>
+#include <string>
 #include <tuple>
 
 #include "evo/initial_genome.hpp"
@@ -39,22 +40,29 @@ std::vector<AlignedPair> align_greedy_in_random_order(const std::vector<Protein>
 }
 
 // Taking the closest free pair again and again is taking the candidate pairs in increasing
-// distance order and keeping those whose two proteins are still free.
+// distance order and keeping those whose two proteins are still free. Among equal distances
+// the 2016 code took the first pair of its scan, which ran over both parents' proteins in the
+// lexicographic order of their names (r0, r1, r10, r11, ..., r2: SPEC 8).
 std::vector<AlignedPair> align_globally_closest_first(const std::vector<Protein>& r1,
                                                       const std::vector<Protein>& r2,
                                                       const EvolutionParams& params) {
   struct Candidate {
     double distance;
+    std::size_t first_rank, second_rank;  // places in the name order
     std::size_t first, second;
   };
+  const std::vector<std::size_t> names1 = regulatory_name_order(r1.size());
+  const std::vector<std::size_t> names2 = regulatory_name_order(r2.size());
   std::vector<Candidate> candidates;
-  for (std::size_t i = 0; i < r1.size(); ++i)
-    for (std::size_t j = 0; j < r2.size(); ++j) {
+  for (std::size_t a = 0; a < names1.size(); ++a)
+    for (std::size_t b = 0; b < names2.size(); ++b) {
+      const std::size_t i = names1[a], j = names2[b];
       const double d = protein_distance(AlignmentRule::original_2016, r1[i], r2[j]);
-      if (d < params.alignment_threshold) candidates.push_back({d, i, j});
+      if (d < params.alignment_threshold) candidates.push_back({d, a, b, i, j});
     }
-  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
-    return std::tie(a.distance, a.first, a.second) < std::tie(b.distance, b.first, b.second);
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
+    return std::tie(x.distance, x.first_rank, x.second_rank) <
+           std::tie(y.distance, y.first_rank, y.second_rank);
   });
 
   std::vector<bool> taken1(r1.size(), false), taken2(r2.size(), false);
@@ -77,6 +85,15 @@ void mix_slots(const std::vector<Protein>& a, const std::vector<Protein>& b,
 }
 
 }  // namespace
+
+std::vector<std::size_t> regulatory_name_order(std::size_t count) {
+  std::vector<std::size_t> order(count);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [](std::size_t a, std::size_t b) {
+    return std::to_string(a) < std::to_string(b);  // "r" + index, compared as text
+  });
+  return order;
+}
 
 double protein_distance(AlignmentRule rule, const Protein& a, const Protein& b) {
   const int did = std::abs(a.id - b.id), denh = std::abs(a.enh - b.enh),
@@ -118,8 +135,12 @@ Genome crossover(const Genome& parent1, const Genome& parent2, const EvolutionPa
     child.regulatory.push_back(rng.bernoulli(0.5) ? parent1.regulatory[pair.first]
                                                   : parent2.regulatory[pair.second]);
   }
+  // The 2016 code appended the unpaired proteins in the order of their names.
+  const bool by_name = params.alignment == AlignmentRule::original_2016;
   auto keep_unpaired = [&](const std::vector<Protein>& list, const std::vector<bool>& paired) {
-    for (std::size_t i = 0; i < list.size(); ++i)
+    std::vector<std::size_t> order = regulatory_name_order(list.size());
+    if (!by_name) std::sort(order.begin(), order.end());
+    for (std::size_t i : order)
       if (!paired[i] && below_cap() && rng.bernoulli(params.unaligned_keep))
         child.regulatory.push_back(list[i]);
   };

@@ -1,13 +1,19 @@
 #include "evo/evaluator.hpp"
 
+#include <algorithm>
 #include <exception>
+#include <numeric>
+#include <string>
+#include <vector>
 
 #include "engine/world/simulate.hpp"
 
 namespace benthic {
 
-Evaluation evaluate_genome(const WorldParams& world, const Genome& genome, Descriptor descriptor,
-                           const EvaluationGuards& guards) {
+namespace {
+
+Evaluation evaluate_one_draw(const WorldParams& world, const Genome& genome, Descriptor descriptor,
+                             const EvaluationGuards& guards) {
   Evaluation e;
   try {
     const SimulationResult r =
@@ -34,6 +40,40 @@ Evaluation evaluate_genome(const WorldParams& world, const Genome& genome, Descr
     e.descriptor = descriptor_values(empty, descriptor);
   }
   return e;
+}
+
+}  // namespace
+
+Evaluation evaluate_genome(const WorldParams& world, const Genome& genome, Descriptor descriptor,
+                           const EvaluationGuards& guards) {
+  const int draws = world.world.noise_draws;
+  if (draws <= 1) return evaluate_one_draw(world, genome, descriptor, guards);
+  // The median over noise draws (world.noise_draws): any failed draw fails the evaluation.
+  std::vector<Evaluation> results;
+  double seconds = 0;
+  for (int k = 0; k < draws; ++k) {
+    WorldParams draw = world;
+    draw.world.noise_seed = world.world.noise_seed + k;
+    results.push_back(evaluate_one_draw(draw, genome, descriptor, guards));
+    seconds += results.back().seconds;
+    if (results.back().failed) {
+      Evaluation failed = std::move(results.back());
+      failed.failure_reason =
+          "noise draw " + std::to_string(draw.world.noise_seed) + ": " + failed.failure_reason;
+      failed.seconds = seconds;
+      return failed;
+    }
+  }
+  std::vector<std::size_t> order(results.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return results[a].survival < results[b].survival;
+  });
+  const std::size_t lower = order[(results.size() - 1) / 2], upper = order[results.size() / 2];
+  Evaluation median = results[lower];  // its descriptors
+  median.survival = 0.5 * (results[lower].survival + results[upper].survival);
+  median.seconds = seconds;
+  return median;
 }
 
 std::optional<EvaluationOutcome> SerialEvaluator::next_result() {

@@ -43,8 +43,10 @@ class Evaluator {
 
 // Simulates one genome and turns the result into an Evaluation: survival, the descriptor the
 // task asks for, and the failure flag and reason (a throwing or non-finite simulation, or one
-// over budget, is a failed evaluation with survival 0). A pure function of its arguments, but
-// for `seconds`.
+// over budget, is a failed evaluation with survival 0). With world.noise_draws = K > 1, the
+// median survival over the noise seeds noise_seed .. noise_seed + K - 1, the descriptors of the
+// median draw (the lower middle one for even K), failed if any draw fails. A pure function of its
+// arguments, but for `seconds`.
 Evaluation evaluate_genome(const WorldParams& world, const Genome& genome, Descriptor descriptor,
                            const EvaluationGuards& guards);
 

@@ -6,10 +6,11 @@
 namespace benthic {
 namespace {
 
-bool beats(double value, std::size_t index, double best_value, std::size_t best_index) {
+// A later contestant replaces the one held only when strictly better (the 2016 rule, SPEC 8):
+// among equals the first drawn wins, which is uniform among them.
+bool beats(double value, double best_value) {
   if (std::isnan(value)) return false;
-  if (std::isnan(best_value) || value > best_value) return true;
-  return value == best_value && index < best_index;
+  return std::isnan(best_value) || value > best_value;
 }
 
 }  // namespace
@@ -20,7 +21,7 @@ std::size_t tournament(std::span<const double> objective, int size, RandomStream
   std::size_t best = rng.below(objective.size());
   for (int i = 1; i < size; ++i) {
     const std::size_t contestant = rng.below(objective.size());
-    if (beats(objective[contestant], contestant, objective[best], best)) best = contestant;
+    if (beats(objective[contestant], objective[best])) best = contestant;
   }
   return best;
 }

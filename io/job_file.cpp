@@ -377,6 +377,7 @@ std::string job_to_toml(const ResolvedJob& job) {
 
 nlohmann::ordered_json job_to_json_value(const JobParams& params) {
   nlohmann::ordered_json root = nlohmann::ordered_json::object();
+  root[kModelRevisionKey] = params.model_revision;
   for (const auto& row : job_rows(params))
     json_section(root, row.section)[row.key] = to_json(row.value);
   return root;
@@ -403,8 +404,19 @@ JobParams job_from_json(std::string_view json_text, const std::string& source) {
   }
   if (!json.is_object())
     throw JobFileError(source, {{source, 0, "", "expected a JSON object of sections"}});
+  // Files written before model revisions existed carry none: they are revision 1.
+  int revision = 1;
+  if (json.contains(kModelRevisionKey)) {
+    const auto& value = json[kModelRevisionKey];
+    if (!value.is_number_integer())
+      throw JobFileError(source, {{source, 0, kModelRevisionKey, "must be an integer"}});
+    revision = value.get<int>();
+    json.erase(kModelRevisionKey);
+  }
   const toml::value document = from_json(json);
-  return resolve(&document, source, false, {}).params;
+  JobParams params = resolve(&document, source, false, {}).params;
+  params.model_revision = revision;
+  return params;
 }
 
 }  // namespace benthic

@@ -58,7 +58,11 @@ std::vector<std::string> job_keys();
 std::string job_to_toml(const JobParams& params);
 std::string job_to_toml(const ResolvedJob& job);
 
-// {"preset": ..., "world": {...}, ...}: the values only, as stored beside results.
+// The key of the stored job's model revision (JobParams::model_revision; absent: revision 1).
+inline constexpr const char* kModelRevisionKey = "model_revision";
+
+// {"model_revision": N, "preset": ..., "world": {...}, ...}: the values only, as stored beside
+// results.
 nlohmann::ordered_json job_to_json_value(const JobParams& params);
 std::string job_to_json(const JobParams& params);
 // {"job": <job_to_json_value>, "origins": <the same shape, each value its origin>}.

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/model_revision.hpp"
 #include "engine/core/world_params.hpp"
 #include "evo/evo_params.hpp"
 
@@ -75,6 +76,10 @@ struct GuardParams {
 
 struct JobParams {
   Preset preset = Preset::paper;
+  // The model revision the job's results were computed with (engine/core/model_revision.hpp):
+  // the current one for a new job, the stored one for a job read back from a file (1 when the
+  // file predates revisions). Not a job-file key.
+  int model_revision = kModelRevision;
   WorldParams world;
   EvoParams evo;
   ExperimentParams experiment;

@@ -22,6 +22,7 @@
 #include "io/h5/attribute.hpp"
 #include "io/h5/file.hpp"
 #include "io/job_file.hpp"
+#include "io/model_revision_check.hpp"
 #include "io/run_file.hpp"
 #include "io/trajectory_file.hpp"
 #include "jobs/commands.hpp"
@@ -77,6 +78,8 @@ Chosen choose_genome(const ReplayArguments& args) {
   Chosen chosen;
   chosen.header = file.header();
   chosen.job = job_from_json(chosen.header.job_json, args.run_file + " (its job)");
+  require_current_model_revision(chosen.job, args.run_file,
+                                 chosen.header.provenance.program_version, "replaying it");
   const std::string run = "run " + chosen.header.spec.name() + " (" + args.run_file + ")";
   const int done = file.generations_done();
   if (done == 0) throw std::runtime_error(run + " holds no generation yet");

@@ -20,6 +20,7 @@
 #include "io/genome_file.hpp"
 #include "io/h5/atomic_file.hpp"
 #include "io/job_file.hpp"
+#include "io/model_revision_check.hpp"
 #include "io/run_file.hpp"
 #include "io/trajectory_file.hpp"
 #include "jobs/console_progress.hpp"
@@ -349,6 +350,8 @@ ResumedExperiment ExperimentStore::resume(const std::filesystem::path& directory
   ExperimentRecord record = read_experiment_file(layout.experiment_file());
   const std::string stored_source = layout.experiment_file().string() + " (its job)";
   const JobParams stored = job_from_json(record.job_json, stored_source);
+  require_current_model_revision(stored, layout.experiment_file().string(),
+                                 record.provenance.program_version, "resuming it");
   const JobParams job =
       overrides.empty() ? stored : parse_job(job_to_toml(stored), stored_source, overrides).params;
 

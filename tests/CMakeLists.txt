@@ -37,6 +37,8 @@ benthic_add_test_dir(engine engine)
 benthic_add_test_dir(evo evo)
 benthic_add_test_dir(io io)
 benthic_add_test_dir(jobs jobs)
+# The model against the 2016 program's own outcomes (tests/data/reference-2016).
+benthic_add_test_dir(fidelity jobs)
 # Label `paraview`: a real ParaView reads the trajectories (skipped when it is not installed).
 benthic_add_test_dir(paraview io)
 

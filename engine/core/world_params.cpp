@@ -19,6 +19,7 @@ WorldParams world_params(Preset preset) {
     p.mechanics.radius_damping_mode = RadiusDamping::spring_to_base;
     p.mechanics.collision_factor = 0.5;
     p.energy.growing_rate = 0.015;
+    p.growth.daughter_membrane = DaughterMembrane::mother_copy;
     p.morphogen.sources = MorphogenSources::binned;
     p.grn.bias_input = true;
     p.grn.affinity = AffinityRule::original_2016;

@@ -16,7 +16,13 @@
 
 namespace benthic {
 
-// [world]: time, stop conditions, the seed cell (SPEC §1, §2.1).
+// Where each cell's random numbers come from (SPEC §8).
+enum class NoiseKeying { birth_position, genome };
+inline constexpr EnumNames<NoiseKeying, 2> enum_names(NoiseKeying) {
+  return {{{"birth_position", NoiseKeying::birth_position}, {"genome", NoiseKeying::genome}}};
+}
+
+// [world]: time, stop conditions, the seed cell, the cells' noise (SPEC §1, §2.1, §8).
 struct TimeParams {
   double dt = 1.0 / 150.0;        // time step
   double duration = 500.0;        // the run stops when the clock exceeds it
@@ -26,6 +32,14 @@ struct TimeParams {
   double seed_light = 0.5;        // the seed's initial light level
   double seed_nutrient = 0.15;    // the seed's initial nutrient level
   double base_radius = 40.0;      // R_b: a cell's base radius
+  // The 2016 rule in both presets: a cell's std::mt19937 is seeded from its birth centre, so
+  // every genome meets the same draws while its cells are born at the same places (common
+  // random numbers; the paper's figures were made so). `genome` gives each genome its own.
+  NoiseKeying noise_keying = NoiseKeying::birth_position;
+  std::int64_t noise_seed = 0;  // added to every cell's noise seed; 0 is the 2016 draw
+  // Evolution's evaluations take the median survival over this many draws, noise seeds
+  // noise_seed .. noise_seed + draws - 1 (a robustness study; 1 = one draw, as in the paper).
+  int noise_draws = 1;
 
   template <class V>
   void visit(V& v) {
@@ -48,6 +62,22 @@ struct TimeParams {
       seed_nutrient);
     v(ParamInfo{"base_radius", "R_b, a cell's base radius (SPEC 3)", "length", 1, 1e4},
       base_radius);
+    v(ParamInfo{"noise_keying",
+                "cells' noise: birth_position (the 2016 rule: a std::mt19937 per cell seeded "
+                "from its birth centre, shared by all genomes) or genome (independent noise per "
+                "genome) (SPEC 8)"},
+      noise_keying);
+    v(ParamInfo{"noise_seed",
+                "added to every cell's noise seed: 0 is the 2016 program's draw, 1, 2, ... "
+                "other draws (SPEC 8)",
+                "", 0, 4294967295.0},
+      noise_seed);
+    v(ParamInfo{"noise_draws",
+                "an evaluation in evolution is the median survival over this many noise draws "
+                "(noise seeds noise_seed, noise_seed + 1, ...; descriptors of the median draw, "
+                "the lower middle one for an even count); 1: one draw, as in the paper (SPEC 8)",
+                "draws", 1, 1000},
+      noise_draws);
   }
 };
 
@@ -264,6 +294,12 @@ struct EnergyParams {
   }
 };
 
+// A daughter's membrane in its first step (SPEC §3.1, §8).
+enum class DaughterMembrane { fresh, mother_copy };
+inline constexpr EnumNames<DaughterMembrane, 2> enum_names(DaughterMembrane) {
+  return {{{"fresh", DaughterMembrane::fresh}, {"mother-copy", DaughterMembrane::mother_copy}}};
+}
+
 // [growth]: growth and division (SPEC §5.2).
 struct GrowthParams {
   double rate_mean = 0.35;       // relative volume gained per time unit (mean of the normal)
@@ -274,6 +310,9 @@ struct GrowthParams {
   double mother_shift = 0.1;          // the mother moves by -shift * s along the axis
   double dn_axis_sign = -1.0;         // sign applied to the nutrient gradient for the division axis
   double parallel_tolerance = 1e-11;  // gradients with |g_i . g_0| >= 1 - tol are parallel
+  // fresh: a rest sphere with no pressure; mother-copy (2016): the mother's pressure, area and
+  // volume until the daughter's first physics update.
+  DaughterMembrane daughter_membrane = DaughterMembrane::fresh;
 
   template <class V>
   void visit(V& v) {
@@ -297,6 +336,10 @@ struct GrowthParams {
     v(ParamInfo{"parallel_tolerance", "gradients are parallel when |g_i . g_0| >= 1 - tolerance",
                 "", 0, 1},
       parallel_tolerance);
+    v(ParamInfo{"daughter_membrane",
+                "a daughter's membrane until its first update: fresh (a rest sphere, pressure 0) "
+                "or mother-copy (2016: the mother's pressure, area and volume)"},
+      daughter_membrane);
   }
 };
 

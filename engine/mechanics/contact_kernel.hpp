@@ -57,19 +57,20 @@ struct ContactOutput {
 
 // Moves an anchor inward when the cells press together (SPEC 3.3): the anchor direction, in
 // world coordinates, is cast onto the contact plane at `plane` along `normal`; when the hit is
-// deeper than the minimum and within the reach of the anchor (hit - reach < depth), the anchor
-// moves in to the hit, never out. Our reading of SPEC's rule, chosen so that "anchors only move
-// inward": moving to the hit when it lies up to `reach` outside would let anchors follow a
-// receding plane and no bond would ever stretch; moving to hit - reach would leave every resting
-// bond stretched by 2 and collapse adhering pairs to half their diameter.
+// deeper than the minimum and hit - reach is less than the stored depth, the anchor's depth
+// becomes hit - reach (the 2016 code's rule, both presets). Anchors thus only move inward, and a
+// resting bond stays stretched by twice the reach, so adhering cells keep pulling together
+// until the collision force balances the bond (two sister cells in the ground creep from a
+// centre distance of about 44 to 34 in 1000 steps, as in the 2016 program).
 template <class T>
 T slid_anchor_depth(const Vec3Of<T>& dir_world, const Vec3Of<T>& normal, const T& plane, T depth,
                     const ContactConstants& k) {
   const T min_depth(k.min_anchor_depth);
   const T cosine = dot(dir_world, normal);
   const T hit = plane / cosine;
-  const auto moves = both(both(T(0.0) < cosine, min_depth < hit), hit - T(k.bond_reach) < depth);
-  depth = select(moves, min_of(depth, hit), depth);
+  const T reached = hit - T(k.bond_reach);
+  const auto moves = both(both(T(0.0) < cosine, min_depth < hit), reached < depth);
+  depth = select(moves, reached, depth);
   return max_of(depth, min_depth);
 }
 

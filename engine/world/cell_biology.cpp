@@ -1,11 +1,13 @@
 #include "engine/world/cell_biology.hpp"
 
+#include <utility>
+
 #include "engine/core/compact.hpp"
 
 namespace benthic {
 
 void CellBiology::add(CellId parent_id, double light_level, double nutrient_level,
-                      RandomStream stream) {
+                      CellNoise cell_noise) {
   parent.push_back(parent_id);
   light.push_back(light_level);
   nutrient.push_back(nutrient_level);
@@ -19,11 +21,11 @@ void CellBiology::add(CellId parent_id, double light_level, double nutrient_leve
   emission.push_back({0.0, 0.0, 0.0});
   sensed_nutrient.push_back(0.0);
   sensed_light.push_back(0.0);
-  random.push_back(stream);
+  noise.push_back(std::move(cell_noise));
 }
 
-void CellBiology::add_daughter(std::size_t mother, CellId mother_id, RandomStream stream) {
-  add(mother_id, light[mother], nutrient[mother], stream);
+void CellBiology::add_daughter(std::size_t mother, CellId mother_id, CellNoise cell_noise) {
+  add(mother_id, light[mother], nutrient[mother], std::move(cell_noise));
   const std::size_t d = size() - 1;
   sensed_morphogen[d] = sensed_morphogen[mother];
   emission[d] = emission[mother];

@@ -1,14 +1,14 @@
 // The biology of every cell (SPEC.md §4, §5), structure-of-arrays parallel to the mechanical
 // CellStore and in the same creation order: energies, life-cycle state, sensed values,
-// morphogen emission, and the cell's own random stream.
+// morphogen emission, and the cell's own noise.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
 #include "engine/core/ids.hpp"
-#include "engine/core/random.hpp"
 #include "engine/core/vec.hpp"
+#include "engine/world/cell_noise.hpp"
 #include "engine/world/morphogens.hpp"
 
 namespace benthic {
@@ -32,13 +32,13 @@ struct CellBiology {
   std::vector<MorphogenLevels> emission;          // m_i of the last behaviour phase
   std::vector<double> sensed_nutrient;            // c_n
   std::vector<double> sensed_light;               // c_l
-  std::vector<RandomStream> random;               // keyed by (world seed, genome hash, cell id)
+  std::vector<CellNoise> noise;                   // growth noise and random axes (SPEC 8)
 
   std::size_t size() const { return light.size(); }
-  void add(CellId parent_id, double light_level, double nutrient_level, RandomStream stream);
+  void add(CellId parent_id, double light_level, double nutrient_level, CellNoise cell_noise);
   // Appends a daughter of cell `mother` (SPEC 5.2): copies of the emission, sensed values and
   // energies (already halved by the caller), age 0, quiescent, morphogen timer due.
-  void add_daughter(std::size_t mother, CellId mother_id, RandomStream stream);
+  void add_daughter(std::size_t mother, CellId mother_id, CellNoise cell_noise);
   void compact(const std::vector<std::uint8_t>& keep);
 
   // Calls f on every per-cell array, so that whole-store operations list the fields once.
@@ -46,7 +46,7 @@ struct CellBiology {
   void for_each_array(F&& f) {
     f(parent), f(light), f(nutrient), f(state), f(age), f(choice), f(axis_pending);
     f(division_axis), f(morphogen_timer), f(sensed_morphogen), f(emission), f(sensed_nutrient);
-    f(sensed_light), f(random);
+    f(sensed_light), f(noise);
   }
 };
 

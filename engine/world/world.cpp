@@ -21,8 +21,7 @@ World::World(const WorldParams& params, const Genome& genome)
   const CellId seed{next_id_++};
   cells_.add(seed, params_.world.seed_position, 1.0, params_);
   bio_.add(kNoCell, params_.world.seed_light, params_.world.seed_nutrient,
-           RandomStream(static_cast<std::uint64_t>(params_.world.seed), Purpose::cell, genome_hash_,
-                        index_of(seed)));
+           CellNoise::seed_cell(noise_origin(), seed));
   grn_ = network_.initial_concentrations(16);
 }
 
@@ -91,18 +90,14 @@ Vec3 World::division_axis(std::size_t i) {
   if (g[m].isZero() || !perpendicular) return g[m];  // uphill; zero becomes random at division
   const bool parallel =
       !g[0].isZero() && std::abs(g[m].dot(g[0])) >= 1.0 - params_.growth.parallel_tolerance;
-  const Vec3 other = (m == 0 || g[0].isZero() || parallel) ? random_unit(i) : g[0];
+  const Vec3 other = (m == 0 || g[0].isZero() || parallel) ? bio_.noise[i].random_partner() : g[0];
   const Vec3 axis = g[m].cross(other);
   return axis.norm() > 0 ? Vec3(axis.normalized()) : axis;
 }
 
-Vec3 World::random_unit(std::size_t cell) {
-  RandomStream& rng = bio_.random[cell];
-  for (;;) {
-    const Vec3 v(rng.normal(), rng.normal(), rng.normal());
-    const double norm = v.norm();
-    if (norm > 1e-12) return v / norm;
-  }
+NoiseOrigin World::noise_origin() const {
+  return {params_.world.noise_keying, static_cast<std::uint64_t>(params_.world.seed), genome_hash_,
+          params_.world.noise_seed};
 }
 
 void World::behave() {
@@ -158,7 +153,7 @@ void World::behave() {
       divide(i, *adjacency, covered);
     } else {
       const auto& g = params_.growth;
-      const double gain = std::max(0.0, bio_.random[i].normal(g.rate_mean * dt, g.rate_sd * dt));
+      const double gain = std::max(0.0, bio_.noise[i].growth(g.rate_mean * dt, g.rate_sd * dt));
       cells_.set_relative_volume(i, cells_.relative_volume[i] + gain, params_);
       bio_.light[i] -= energy.growing_rate * dt;
       bio_.nutrient[i] -= energy.growing_rate * dt;
@@ -172,7 +167,7 @@ void World::behave() {
 
 void World::divide(std::size_t mother, const ContactAdjacency& adjacency, std::size_t covered) {
   Vec3 axis = bio_.division_axis[mother];
-  if (axis.isZero()) axis = random_unit(mother);
+  if (axis.isZero()) axis = bio_.noise[mother].random_axis();
   // The mother is reset first, then the daughter placed along the axis, overlapping her.
   cells_.set_relative_volume(mother, 1.0, params_);
   cells_.radius[mother] = cells_.rest_radius[mother];
@@ -200,9 +195,16 @@ void World::divide(std::size_t mother, const ContactAdjacency& adjacency, std::s
 
   const CellId id{next_id_++};
   const std::size_t d = cells_.add(id, daughter_at, 1.0, params_);
+  if (params_.growth.daughter_membrane == DaughterMembrane::mother_copy) {
+    // The 2016 daughter's membrane was a copy of her mother's: until her first physics update
+    // her pressure (a GRN input) and her area (free, as she has no contact yet) are the mother's.
+    cells_.pressure[d] = cells_.pressure[mother];
+    cells_.volume[d] = cells_.volume[mother];
+    cells_.area[d] = cells_.area[mother];
+    cells_.free_area[d] = cells_.area[mother];
+  }
   bio_.add_daughter(mother, cells_.id[mother],
-                    RandomStream(static_cast<std::uint64_t>(params_.world.seed), Purpose::cell,
-                                 genome_hash_, index_of(id)));
+                    CellNoise::daughter(noise_origin(), id, daughter_at));
   if (static_cast<Eigen::Index>(d) >= grn_.cols())
     grn_.conservativeResize(Eigen::NoChange, 2 * grn_.cols());
   grn_.col(static_cast<Eigen::Index>(d)) = grn_.col(static_cast<Eigen::Index>(mother));

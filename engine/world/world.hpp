@@ -53,7 +53,7 @@ class World {
   void behave();
   // `adjacency` lists the contacts [0, covered); the mother's later ones are searched for.
   void divide(std::size_t mother, const ContactAdjacency& adjacency, std::size_t covered);
-  Vec3 random_unit(std::size_t cell);
+  NoiseOrigin noise_origin() const;
   void remove_dead(const std::vector<std::uint8_t>& keep);
 
   WorldParams params_;

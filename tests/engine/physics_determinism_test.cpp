@@ -45,7 +45,8 @@ TEST(PhysicsDeterminism, ScriptedScenarioHasItsGoldenHash) {
   EXPECT_EQ(first, run_scripted_scenario());
   // The golden value: update it only for an intended change of the model, and say so in the
   // commit message (stored results of earlier versions will no longer replay bit for bit).
-  constexpr std::uint64_t kGolden = 0x6fa8cd9d99b45b92ULL;
+  constexpr std::uint64_t kGolden =
+      0x60636feff71129ecULL;  // model revision 2: anchors slide to hit - reach
   std::printf("scripted scenario hash: 0x%016llx\n", static_cast<unsigned long long>(first));
   EXPECT_EQ(first, kGolden);
 }

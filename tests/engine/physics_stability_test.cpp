@@ -32,15 +32,25 @@ TEST(PhysicsStability, TwoCellsAtTheSameCentreStayFinite) {
   }
 }
 
-TEST(PhysicsStability, DividingPairAtOneTenthOverMembraneDistanceSeparates) {
+TEST(PhysicsStability, DividingPairAtOneTenthOverMembraneDistanceSeparatesUnlessBonded) {
   for (double y : {300.0, -300.0}) {
-    test::Scene s;
-    s.add({0, y, 0});
-    s.add({44, y, 0});
-    s.settle_contacts();
-    s.step(150 * 5);
-    expect_finite(s);
-    EXPECT_GT(s.distance(0, 1), 44.0) << "y = " << y;
+    for (bool bonded : {false, true}) {
+      test::Scene s;
+      s.add({0, y, 0});
+      s.add({44, y, 0});
+      // Solid cells form no bond: pressure alone acts and pushes them apart.
+      if (!bonded) s.cells.solid[0] = s.cells.solid[1] = 1;
+      s.settle_contacts();
+      s.step(150 * 5);
+      expect_finite(s);
+      if (bonded) {
+        // A resting bond stays stretched by twice the reach (SPEC 3.3): the pair keeps together.
+        ASSERT_EQ(s.contacts.size(), 1u) << "y = " << y;
+        EXPECT_LT(s.distance(0, 1), 44.0) << "y = " << y;
+      } else {
+        EXPECT_GT(s.distance(0, 1), 44.0) << "y = " << y;
+      }
+    }
   }
 }
 

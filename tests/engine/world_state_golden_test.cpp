@@ -97,29 +97,39 @@ struct Case {
   std::size_t cell_cap;
   int step_cap;
   std::uint64_t golden;
+  NoiseKeying keying = NoiseKeying::birth_position;
 };
 
 // Draw 31 of the paper shape is tests/data/genomes/grower_thousand.json, draw 95
 // grower_hundred.json; the others are ordinary generation-0 genomes, with and without
-// regulatory proteins, in both presets (the growers among the first 120 draws of each shape).
+// regulatory proteins, in both presets (the growers among the first 120 draws of each shape;
+// original-2016 draw 215 is the largest of its first 400 under the 2016 noise). Two cases use
+// world.noise_keying = "genome", the others the default birth_position.
+//
+// Model revision 2 (the 2016 noise, anchors slid to hit - reach, the 2016 daughter membrane)
+// changed every hash.
 constexpr Case kCases[] = {
-    {"grower_thousand", Preset::paper, 31, 0, 1000, 100000, 0x2015f2bd27bd6ec2ULL},
-    {"grower_hundred", Preset::paper, 95, 0, 1000, 100000, 0x3cd01c3010a6fe6fULL},
-    {"paper_draw_3", Preset::paper, 3, 0, 1000, 3000, 0x82119e6cc436d113ULL},
-    {"paper_draw_34_to_300_cells", Preset::paper, 34, 0, 300, 100000, 0x23bab484a46f4268ULL},
-    {"paper_draw_7_regulatory", Preset::paper, 7, 6, 1000, 3000, 0x400df6a2e9227802ULL},
-    {"paper_draw_9_regulatory", Preset::paper, 9, 6, 1000, 3000, 0xd14fae1b6460c59cULL},
-    {"paper_draw_108_regulatory_to_200", Preset::paper, 108, 6, 200, 4000, 0x3878b4fd4e44a333ULL},
-    {"original_2016_draw_47_to_200", Preset::original_2016, 47, 1, 200, 4000,
-     0x9c45d83f10252f82ULL},
-    {"original_2016_draw_52", Preset::original_2016, 52, 1, 1000, 3000, 0xfa9539e4e2376425ULL},
-    {"original_2016_draw_5", Preset::original_2016, 5, 1, 300, 3000, 0x51cb297309eb2588ULL},
+    {"grower_thousand", Preset::paper, 31, 0, 1000, 100000, 0x65c41aebf158569aULL},
+    {"grower_hundred", Preset::paper, 95, 0, 1000, 100000, 0xafcbddaec12c6349ULL},
+    {"paper_draw_3", Preset::paper, 3, 0, 1000, 3000, 0xf0c049bc30ad3755ULL},
+    {"paper_draw_34_to_300_cells", Preset::paper, 34, 0, 300, 100000, 0x4460da08bca8a7fcULL},
+    {"paper_draw_7_regulatory", Preset::paper, 7, 6, 1000, 3000, 0xb23a6a800853b4e3ULL},
+    {"paper_draw_9_regulatory", Preset::paper, 9, 6, 1000, 3000, 0xc89b9f4cb2209709ULL},
+    {"paper_draw_108_regulatory_to_200", Preset::paper, 108, 6, 200, 4000, 0xdb1005f8092812c9ULL},
+    {"original_2016_draw_215", Preset::original_2016, 215, 1, 1000, 4000, 0x631cf828b084f398ULL},
+    {"original_2016_draw_47_genome_noise", Preset::original_2016, 47, 1, 200, 4000,
+     0xa3c2d58bad948a8fULL, NoiseKeying::genome},
+    {"paper_draw_34_genome_noise_to_300", Preset::paper, 34, 0, 300, 100000, 0xf8c091fe062a6f38ULL,
+     NoiseKeying::genome},
+    {"original_2016_draw_52", Preset::original_2016, 52, 1, 1000, 3000, 0x1fc20242586cc5bdULL},
+    {"original_2016_draw_5", Preset::original_2016, 5, 1, 300, 3000, 0xf258a46be91d7f22ULL},
 };
 
 TEST(WorldStateGolden, EveryStepOfEveryCaseHasItsGoldenHash) {
   for (const Case& c : kCases) {
     SCOPED_TRACE(c.name);
-    const WorldParams params = world_params(c.preset);
+    WorldParams params = world_params(c.preset);
+    params.world.noise_keying = c.keying;
     RandomGenomeShape shape;
     shape.regulatory = c.regulatory;
     const Genome genome = drawn_genome(c.draw, params.grn, shape);

@@ -80,7 +80,7 @@ TEST(Energy, CellToCellExchangeConservesTheTotal) {
   CellBiology bio;
   RandomStream rng(1, Purpose::test);
   for (int i = 0; i < 6; ++i)
-    bio.add(kNoCell, rng.uniform(0, 2), rng.uniform(-0.1, 2), RandomStream());
+    bio.add(kNoCell, rng.uniform(0, 2), rng.uniform(-0.1, 2), CellNoise());
   std::vector<Contact> contacts;
   for (std::uint32_t a = 0; a < 6; ++a)
     for (std::uint32_t b = a + 1; b < 6; b += 2) {
@@ -107,7 +107,7 @@ TEST(Energy, SourceLosesExactlyWhatTheCellGains) {
   CellStore cells;
   cells.add(CellId{0}, params.world.seed_position, 1.0, params);
   CellBiology bio;
-  bio.add(kNoCell, 0.5, 0.15, RandomStream());
+  bio.add(kNoCell, 0.5, 0.15, CellNoise());
   auto sources = generate_nutrient_sources(params);
   const double total_before =
       bio.nutrient[0] +

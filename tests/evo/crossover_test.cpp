@@ -166,6 +166,42 @@ TEST(Crossover, Original2016AlignmentTakesTheClosestPairsFirstUpToTheLimit) {
   }
 }
 
+TEST(Crossover, RegulatoryNameOrderIsTheLexicographicOrderOfTheNames) {
+  EXPECT_EQ(regulatory_name_order(12),
+            (std::vector<std::size_t>{0, 1, 10, 11, 2, 3, 4, 5, 6, 7, 8, 9}));
+  EXPECT_EQ(regulatory_name_order(3), (std::vector<std::size_t>{0, 1, 2}));
+  EXPECT_TRUE(regulatory_name_order(0).empty());
+}
+
+TEST(Crossover, Original2016TiesGoToTheFirstPairInNameOrder) {
+  // Parent 1's r2 and r10 are the same protein, at the same distance from parent 2's only one:
+  // the 2016 scan (r0, r1, r10, r11, r2, ...) meets r10 first (SPEC 8).
+  const EvolutionParams params = preset_params(Preset::original_2016);
+  Genome a = random_genome(0, 7), b = random_genome(0, 8);
+  for (int k = 0; k < 12; ++k) a.regulatory.push_back({32, 32, 32});  // far from the partner
+  a.regulatory[2] = a.regulatory[10] = Protein{5, 5, 5};
+  b.regulatory = {Protein{6, 5, 5}};
+  RandomStream rng(1, Purpose::test);
+  const std::vector<AlignedPair> pairs = align_regulatory(a, b, params, rng);
+  ASSERT_EQ(pairs.size(), 1u);
+  EXPECT_EQ(pairs[0], (AlignedPair{10, 0}));
+}
+
+TEST(Crossover, Original2016AppendsUnpairedProteinsInNameOrder) {
+  // Every protein unpaired and kept (keep probability 1): the child's list is parent 1's in name
+  // order, then parent 2's.
+  EvolutionParams params = preset_params(Preset::original_2016);
+  params.unaligned_keep = 1.0;
+  params.alignment_threshold = 0.0;  // nothing aligns
+  const Genome a = random_genome(12, 31), b = random_genome(3, 32);
+  RandomStream rng(2, Purpose::test);
+  const Genome child = crossover(a, b, params, rng);
+  std::vector<Protein> expected;
+  for (std::size_t i : regulatory_name_order(12)) expected.push_back(a.regulatory[i]);
+  for (std::size_t i : regulatory_name_order(3)) expected.push_back(b.regulatory[i]);
+  EXPECT_EQ(child.regulatory, expected);
+}
+
 TEST(Crossover, PaperKeepsEveryUnalignedProteinAndOneOfEachPair) {
   const EvolutionParams params = preset_params(Preset::paper);
   Genome a = random_genome(0, 20), b = random_genome(0, 21);

@@ -111,6 +111,42 @@ TEST(Run, ReusedResultsEqualAFreshEvaluation) {
   EXPECT_GT(reused, 0);  // at least the elite
 }
 
+TEST(EvaluateGenome, SeveralNoiseDrawsGiveTheMedianDraw) {
+  // world.noise_draws = K: the median survival over noise seeds s .. s + K - 1, the descriptors
+  // of the median draw.
+  WorldParams world = small_world();
+  world.world.noise_seed = 3;
+  // A genome whose outcome depends on the draw (one that divides).
+  const benthic::Run run({0, "survival", 5}, small_evo(40, 1), world.input_count());
+  Genome genome;
+  std::vector<Evaluation> single;
+  for (const Individual& candidate : run.state().population) {
+    single.clear();
+    for (int k = 0; k < 3; ++k) {
+      WorldParams one = world;
+      one.world.noise_seed = 3 + k;
+      single.push_back(evaluate_genome(one, candidate.genome, Descriptor::nm0, {}));
+    }
+    genome = candidate.genome;
+    if (single[0].survival != single[1].survival && single[1].survival != single[2].survival &&
+        single[0].survival != single[2].survival)
+      break;
+  }
+  ASSERT_NE(single[0].survival, single[1].survival) << "no genome with three distinct draws";
+  world.world.noise_draws = 3;
+  const Evaluation median = evaluate_genome(world, genome, Descriptor::nm0, {});
+  std::vector<double> survival{single[0].survival, single[1].survival, single[2].survival};
+  std::sort(survival.begin(), survival.end());
+  EXPECT_EQ(median.survival, survival[1]);
+  bool descriptor_of_a_median_draw = false;
+  for (const Evaluation& e : single)
+    descriptor_of_a_median_draw |= e.survival == survival[1] && e.descriptor == median.descriptor;
+  EXPECT_TRUE(descriptor_of_a_median_draw);
+  world.world.noise_draws = 2;
+  const Evaluation two = evaluate_genome(world, genome, Descriptor::nm0, {});
+  EXPECT_EQ(two.survival, 0.5 * (single[0].survival + single[1].survival));
+}
+
 TEST(Run, DifferentSeedsGiveDifferentRuns) {
   const WorldParams world = small_world();
   benthic::Run a({0, "survival", 1}, small_evo(10, 1), world.input_count());

@@ -54,18 +54,30 @@ TEST(Tournament, OfOneIsUniform) {
   EXPECT_LT(chi_square(counts, std::vector<double>(values.size(), 0.1), draws), kChiSquare9DofP001);
 }
 
-TEST(Tournament, EqualValuesGoToTheLowestIndexDrawn) {
-  // All equal: the winner is the lowest of three uniform draws among n, so index i (from 0) wins
-  // with probability ((n - i)^3 - (n - i - 1)^3) / n^3.
+TEST(Tournament, EqualValuesAreWonUniformly) {
+  // All equal: the first contestant drawn keeps its place (SPEC 8, the 2016 rule), so every
+  // index wins with probability 1/n, the elite (index 0) no more often than the others.
   const std::vector<double> values(10, 1.0);
-  const double n = 10;
   const int draws = 300000;
-  std::vector<double> counts(values.size(), 0.0), probabilities(values.size());
-  for (std::size_t i = 0; i < values.size(); ++i)
-    probabilities[i] = (std::pow(n - i, 3) - std::pow(n - i - 1, 3)) / std::pow(n, 3);
+  std::vector<double> counts(values.size(), 0.0);
   RandomStream rng(3, Purpose::test);
   for (int d = 0; d < draws; ++d) counts[tournament(values, 3, rng)] += 1;
-  EXPECT_LT(chi_square(counts, probabilities, draws), kChiSquare9DofP001);
+  EXPECT_LT(chi_square(counts, std::vector<double>(values.size(), 0.1), draws), kChiSquare9DofP001);
+}
+
+TEST(Tournament, ATieKeepsTheFirstContestantDrawn) {
+  // Replaying the stream's draws: the winner is the first drawn of the best value.
+  const std::vector<double> values{2.0, 5.0, 5.0, 1.0, 5.0, 3.0};
+  for (std::uint64_t seed = 0; seed < 200; ++seed) {
+    RandomStream rng(seed, Purpose::test), replay(seed, Purpose::test);
+    const std::size_t winner = tournament(values, 4, rng);
+    std::size_t expected = replay.below(values.size());
+    for (int k = 1; k < 4; ++k) {
+      const std::size_t c = replay.below(values.size());
+      if (values[c] > values[expected]) expected = c;
+    }
+    EXPECT_EQ(winner, expected);
+  }
 }
 
 TEST(Tournament, ANaNNeverBeatsANumber) {

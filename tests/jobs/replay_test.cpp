@@ -216,6 +216,27 @@ TEST(Replay, ATamperedStoredSurvivalIsReportedAsDifferent) {
   EXPECT_THAT(o.out, HasSubstr("differs from the run file's stored evaluation"));
 }
 
+TEST(Replay, ARunFileOfAnotherModelRevisionIsRefusedInsteadOfReportedAsDifferent) {
+  const fs::path copy = experiment() / "revision-1.h5";
+  fs::copy_file(run_file("survival-1"), copy, fs::copy_options::overwrite_existing);
+  std::string program_version;
+  {
+    RunFile file = RunFile::open(copy, h5::Access::read_write);
+    program_version = file.header().provenance.program_version;
+    nlohmann::json job = nlohmann::json::parse(file.header().job_json);
+    job.erase("model_revision");  // as benthic 0.1.0 wrote it
+    file.replace_job(job.dump());
+  }
+  const fs::path out = experiment() / "replays" / "revision-1.h5";
+  const Outcome o = run(kBenthic + " replay " + copy.string() + " --out " + out.string());
+  EXPECT_EQ(o.status, 1) << o.out;
+  EXPECT_THAT(o.out,
+              HasSubstr("written by benthic " + program_version + " under model revision 1"));
+  EXPECT_THAT(o.out, HasSubstr("replaying it would not reproduce its numbers"));
+  EXPECT_THAT(o.out, ::testing::Not(HasSubstr("DIFFERENT")));
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(Replay, MissingGenerationsGenomesAndForeignFilesGetClearErrors) {
   const fs::path out = experiment() / "replays" / "error.h5";
   const std::string file = run_file("nm2-1").string();

@@ -15,6 +15,7 @@
 
 #include "engine/core/random.hpp"
 #include "io/checkpoint.hpp"
+#include "io/experiment_file.hpp"
 #include "io/h5/checksum.hpp"
 #include "io/h5/file.hpp"
 #include "io/job_file.hpp"
@@ -335,6 +336,25 @@ TEST_F(Resume, OtherParametersThanTheJobOrACheckpointWasMadeWithAreRefusedByName
   EXPECT_EQ(refused.status, 1);
   EXPECT_THAT(refused.output,
               AllOf(HasSubstr(newest.filename().string()), HasSubstr("world.seed: 1001 -> 1000")));
+}
+
+TEST_F(Resume, AnExperimentOfAnotherModelRevisionIsRefusedNamingTheVersionThatMadeIt) {
+  // An experiment written before model revisions existed (benthic 0.1.0) stores a job without
+  // `model_revision`: revision 1, whose rules this program no longer computes.
+  fs::copy(reference_dir(), dir(), fs::copy_options::recursive);
+  const fs::path file = dir() / "experiment.h5";
+  ExperimentRecord record = read_experiment_file(file);
+  nlohmann::json job = nlohmann::json::parse(record.job_json);
+  job.erase("model_revision");
+  record.job_json = job.dump();
+  record.provenance.program_version = "0.1.0";
+  write_experiment_file(file, record);
+  const Outcome refused = resume();
+  EXPECT_EQ(refused.status, 1);
+  EXPECT_THAT(refused.output,
+              AllOf(HasSubstr("written by benthic 0.1.0 under model revision 1"),
+                    HasSubstr("computes model revision " + std::to_string(kModelRevision)),
+                    HasSubstr("resuming it would not reproduce its numbers")));
 }
 
 TEST_F(Resume, ADamagedNewestCheckpointIsReportedAndThePreviousOneUsed) {
