@@ -1,21 +1,25 @@
 // `benthic simulate GENOME.json [--job JOB.toml] [--preset NAME] [--set k=v]... [--json]
-// [--record OUT.h5]`: one evaluation of one genome, its survival, stop reason and descriptors
-// (SPEC.md §1, §7), and with --record its trajectory.
+// [--record OUT.h5] [--noise-seeds LIST]`: one evaluation of one genome, its survival, stop
+// reason and descriptors (SPEC.md §1, §7), with --record its trajectory, and with --noise-seeds
+// the distribution of its outcome over noise draws (SPEC §8).
 #include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "engine/world/simulate.hpp"
+#include "evo/generation_stats.hpp"
 #include "io/genome_file.hpp"
 #include "io/job_file.hpp"
 #include "io/trajectory_file.hpp"
 #include "jobs/commands.hpp"
+#include "jobs/seed_list.hpp"
 
 namespace benthic {
 namespace {
@@ -26,7 +30,8 @@ struct SimulateArguments {
   std::string preset;
   std::vector<std::string> overrides;
   bool json = false;
-  std::string record;  // empty: no trajectory
+  std::string record;       // empty: no trajectory
+  std::string noise_seeds;  // empty: the world's own noise seed (or its noise_draws seeds)
 };
 
 // The world the genome is evaluated in: the job file's, or the defaults of a TOML text that only
@@ -119,6 +124,90 @@ nlohmann::ordered_json result_json(const SimulateArguments& args, const LoadedGe
   return j;
 }
 
+// The noise seeds to draw: --noise-seeds, else world.noise_draws seeds from world.noise_seed
+// when it asks for more than one, else none (a single evaluation).
+std::vector<std::int64_t> noise_seeds_to_draw(const SimulateArguments& args, const TimeParams& w) {
+  if (!args.noise_seeds.empty()) return parse_seed_list(args.noise_seeds);
+  std::vector<std::int64_t> seeds;
+  if (w.noise_draws > 1)
+    for (int k = 0; k < w.noise_draws; ++k) seeds.push_back(w.noise_seed + k);
+  return seeds;
+}
+
+struct DrawSummary {
+  double min = 0, q1 = 0, median = 0, q3 = 0, max = 0;
+};
+
+DrawSummary summarise(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  return {values.front(), quantile(values, 0.25), quantile(values, 0.5), quantile(values, 0.75),
+          values.back()};
+}
+
+// One evaluation per noise seed, and the distribution of survival and of the largest number of
+// cells over them (SPEC 8: under birth_position, how lucky the default draw was).
+void simulate_noise_draws(const Console& console, const SimulateArguments& args,
+                          const JobParams& job, const Genome& genome,
+                          const std::vector<std::int64_t>& seeds) {
+  const SimulationBudget budget{job.guards.max_steps, job.guards.wall_seconds};
+  std::vector<SimulationResult> results;
+  std::vector<double> survival, cells;
+  for (std::int64_t seed : seeds) {
+    WorldParams world = job.world;
+    world.world.noise_seed = seed;
+    results.push_back(simulate(world, genome, nullptr, budget));
+    survival.push_back(results.back().survival);
+    cells.push_back(results.back().max_cells);
+  }
+  const DrawSummary s = summarise(survival), c = summarise(cells);
+  if (args.json) {
+    nlohmann::ordered_json j;
+    j["genome"] = args.genome;
+    j["preset"] = enum_name(job.preset);
+    j["world_seed"] = job.world.world.seed;
+    j["noise_keying"] = enum_name(job.world.world.noise_keying);
+    nlohmann::ordered_json draws = nlohmann::ordered_json::array();
+    for (std::size_t i = 0; i < seeds.size(); ++i)
+      draws.push_back({{"noise_seed", seeds[i]},
+                       {"survival", results[i].survival},
+                       {"stop", enum_name(results[i].stop)},
+                       {"steps", results[i].steps},
+                       {"max_cells", results[i].max_cells},
+                       {"failed", results[i].failed},
+                       {"failure", results[i].failure}});
+    j["draws"] = draws;
+    const auto summary = [](const DrawSummary& d) {
+      return nlohmann::ordered_json{
+          {"min", d.min}, {"q1", d.q1}, {"median", d.median}, {"q3", d.q3}, {"max", d.max}};
+    };
+    j["survival"] = summary(s);
+    j["max_cells"] = summary(c);
+    console.out << j.dump(2) << "\n";
+    return;
+  }
+  console.out << "genome      " << args.genome << "\n"
+              << "world       " << (args.job.empty() ? "the preset's defaults" : "job " + args.job)
+              << ", " << enum_name(job.preset) << " preset, world seed " << job.world.world.seed
+              << ", noise keying " << enum_name(job.world.world.noise_keying) << "\n"
+              << "noise seed    survival  stop            steps  max cells\n";
+  char line[160];
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    std::snprintf(line, sizeof line, "%10lld  %10.4f  %-14s %6d  %9d%s\n",
+                  static_cast<long long>(seeds[i]), results[i].survival,
+                  enum_name(results[i].stop).data(), results[i].steps, results[i].max_cells,
+                  results[i].failed ? "  (failed)" : "");
+    console.out << line;
+  }
+  std::snprintf(line, sizeof line,
+                "survival over %zu draws: median %.4f, quartiles %.4f-%.4f, range %.4f-%.4f\n",
+                seeds.size(), s.median, s.q1, s.q3, s.min, s.max);
+  console.out << line;
+  std::snprintf(line, sizeof line,
+                "max cells over %zu draws: median %g, quartiles %g-%g, range %g-%g\n", seeds.size(),
+                c.median, c.q1, c.q3, c.min, c.max);
+  console.out << line;
+}
+
 }  // namespace
 
 void add_simulate_command(CLI::App& app, const Console& console) {
@@ -139,6 +228,7 @@ void add_simulate_command(CLI::App& app, const Console& console) {
       "  benthic simulate tests/data/genomes/small_paper.json\n"
       "  benthic simulate best.json --job jobs/paper.toml --set world.seed=7 --json\n"
       "  benthic simulate grn_2016.txt --preset original-2016\n"
+      "  benthic simulate grn_2016.txt --preset original-2016 --noise-seeds 1-10\n"
       "  benthic simulate best.json --record best.h5 --set output.frame_interval=15");
   auto args = std::make_shared<SimulateArguments>();
   command
@@ -169,12 +259,28 @@ void add_simulate_command(CLI::App& app, const Console& console) {
                    "output.frame_interval steps, with an XDMF file beside it for ParaView "
                    "(docs/hdf5-schema.md, \"Trajectory files\")")
       ->type_name("OUT.h5");
+  command
+      ->add_option("--noise-seeds", args->noise_seeds,
+                   "evaluate once per noise seed and print the distribution of survival and "
+                   "largest cell count over the draws (SPEC 8: world.noise_seed; 0 is the 2016 "
+                   "program's draw): a list such as 1-10 or 0,3,7-9. Without it, a world with "
+                   "world.noise_draws > 1 draws those seeds")
+      ->type_name("LIST");
   command->callback([args, console] {
     const ResolvedJob job = resolve_world(*args);
     const JobParams& p = job.params;
     const LoadedGenome genome = load_genome(args->genome, p.world.grn);
     for (const std::string& warning : genome.warnings)
       console.err << "benthic simulate: warning: " << warning << "\n";
+    const std::vector<std::int64_t> seeds = noise_seeds_to_draw(*args, p.world.world);
+    if (!seeds.empty()) {
+      if (!args->record.empty())
+        throw std::invalid_argument(
+            "--record writes one trajectory: it cannot be combined with several noise draws "
+            "(--noise-seeds or world.noise_draws > 1); record one with --set world.noise_seed=N");
+      simulate_noise_draws(console, *args, p, genome.genome, seeds);
+      return;
+    }
     const SimulationBudget budget{p.guards.max_steps, p.guards.wall_seconds};
     SimulationResult result;
     if (args->record.empty()) {

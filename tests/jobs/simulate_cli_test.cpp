@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -172,6 +173,50 @@ TEST(SimulateCli, RecordWritesTheTrajectoryOfTheSameEvaluation) {
   const Outcome text = simulate_binary(genome + " --record " + h5.path());
   EXPECT_THAT(text.out, HasSubstr("trajectory  " + h5.path()));
   std::filesystem::remove(xdmf_path(h5.path()));
+}
+
+TEST(SimulateCli, NoiseSeedsPrintTheDistributionOverDraws) {
+  // A 2016 genome that divides: each noise seed is one evaluation with world.noise_seed = seed.
+  const std::string genome =
+      std::string(BENTHIC_SOURCE_DIR) + "/tests/data/reference-2016/four_cells.dna";
+  const Outcome o = simulate_binary(genome + " --preset original-2016 --noise-seeds 1-3,7 --json");
+  ASSERT_EQ(o.status, 0) << o.err;
+  const nlohmann::json j = parsed(o);
+  ASSERT_EQ(j.at("draws").size(), 4u);
+  EXPECT_EQ(j.at("noise_keying"), "birth_position");
+  std::vector<double> survival;
+  const std::vector<int> seeds{1, 2, 3, 7};
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    const auto& draw = j.at("draws")[i];
+    EXPECT_EQ(draw.at("noise_seed").get<int>(), seeds[i]);
+    const Direct expected =
+        direct(genome,
+               parse_job("", "test",
+                         {"preset=original-2016", "world.noise_seed=" + std::to_string(seeds[i])}));
+    EXPECT_EQ(draw.at("survival").get<double>(), expected.result.survival);
+    EXPECT_EQ(draw.at("max_cells").get<int>(), expected.result.max_cells);
+    survival.push_back(expected.result.survival);
+  }
+  std::sort(survival.begin(), survival.end());
+  EXPECT_EQ(j.at("survival").at("median").get<double>(), 0.5 * (survival[1] + survival[2]));
+  EXPECT_EQ(j.at("survival").at("min").get<double>(), survival.front());
+  const Outcome text = simulate_binary(genome + " --preset original-2016 --noise-seeds 1-3");
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_THAT(text.out, AllOf(HasSubstr("noise seed"), HasSubstr("survival over 3 draws: median"),
+                              HasSubstr("max cells over 3 draws")));
+}
+
+TEST(SimulateCli, BadNoiseSeedsAreAClearError) {
+  const std::string genome = sample("small_paper.json");
+  for (const char* list : {"5-2", "x", "1,,2", "-3", "99999999999"}) {
+    const Outcome o = simulate_binary(genome + " --noise-seeds=" + list);
+    EXPECT_EQ(o.status, 1) << list;
+    EXPECT_THAT(o.err, HasSubstr(list)) << list;
+  }
+  const TempFile out(".h5");
+  const Outcome o = simulate_binary(genome + " --noise-seeds 1-2 --record " + out.path());
+  EXPECT_EQ(o.status, 1);
+  EXPECT_THAT(o.err, HasSubstr("--record"));
 }
 
 TEST(SimulateCli, JobFileAndOverridesChooseTheWorld) {
