@@ -1,0 +1,104 @@
+// `benthic plan`: the evaluations it predicts for a job against the simulations a real run of
+// that job made, the measured time model read from its run files, and the command's output.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "io/job_file.hpp"
+#include "io/run_file.hpp"
+#include "io/store_testing.hpp"
+#include "jobs/cost_model.hpp"
+
+namespace benthic {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+const std::string kBenthic = BENTHIC_BINARY_DIR "/jobs/benthic";
+constexpr const char* kJob =
+    "preset = \"paper\"\n[experiment]\nname = \"plan\"\nconditions = [\"survival\", \"nm0\"]\n"
+    "runs_per_condition = 2\n[evolution]\npopulation = 24\ngenerations = 4\n[novelty]\nk = 4\n"
+    "[world]\nduration = 12.0\nmax_cells = 30\n[output]\ntrajectory_every = 0\n";
+
+std::string run(const std::string& command) {
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen((command + " 2>&1").c_str(), "r"), pclose);
+  std::string out;
+  std::array<char, 4096> buffer{};
+  while (fgets(buffer.data(), buffer.size(), pipe.get())) out += buffer.data();
+  return out;
+}
+
+// A small experiment made once by the built program.
+const fs::path& experiment() {
+  static const test::TempDirectory dir("plan_experiment");
+  [[maybe_unused]] static const bool made = [](const fs::path& d) {
+    std::ofstream(d / "plan.toml") << kJob;
+    run(kBenthic + " run " + (d / "plan.toml").string() + " --out " + (d / "out").string());
+    return true;
+  }(dir.path());
+  return dir.path();
+}
+
+TEST(Plan, PredictedEvaluationsMatchWhatARunSimulated) {
+  const JobParams job = load_job((experiment() / "plan.toml").string()).params;
+  double simulated = 0, predicted = 0;
+  for (const auto& entry : fs::directory_iterator(experiment() / "out" / "runs")) {
+    if (entry.path().extension() != ".h5") continue;
+    const RunFile file = RunFile::open(entry.path(), h5::Access::read_only);
+    for (int g = 0; g < file.generations_done(); ++g) {
+      for (const Individual& ind : file.generation(g)) simulated += ind.needs_evaluation ? 1 : 0;
+      predicted += evaluations_in_generation(job, file.header().spec.condition, g);
+    }
+  }
+  ASSERT_GT(simulated, 0);
+  // Copies of identical parents (a crossover of a genome with itself) make the real count a little
+  // lower than the expectation.
+  EXPECT_NEAR(predicted / simulated, 1.0, 0.15) << predicted << " predicted, " << simulated;
+  EXPECT_DOUBLE_EQ(evaluations_in_generation(job, "survival", 0), 24.0);
+  // 1 - (1 - 0.3)(1 - 0.75) of the 23 non-elite children.
+  EXPECT_DOUBLE_EQ(evaluations_in_generation(job, "survival", 1), 23.0 * 0.825);
+}
+
+TEST(Plan, MeasuredModelReadsEveryGenerationOfThePilot) {
+  const EvaluationTimeModel m = measured_time_model(experiment() / "out");
+  ASSERT_EQ(m.mean_seconds.size(), 4u);
+  for (double s : m.mean_seconds) EXPECT_GT(s, 0.0);
+  EXPECT_GT(m.bytes_per_row, 0.0);
+  EXPECT_EQ(m.at(10),
+            (m.mean_seconds[0] + m.mean_seconds[1] + m.mean_seconds[2] + m.mean_seconds[3]) /
+                4.0);  // past the pilot: its last (up to 5) mean
+  EXPECT_THROW(measured_time_model(experiment()), std::exception);  // no runs/ there
+}
+
+TEST(Plan, WallTimeFallsWithWorkersAndTheCommandPrintsThePlan) {
+  const JobParams job = load_job((experiment() / "plan.toml").string()).params;
+  const EvaluationTimeModel m = default_time_model(job);
+  const CostPlan one = plan_job(job, 1, m), many = plan_job(job, 8, m);
+  EXPECT_DOUBLE_EQ(one.cpu_seconds, many.cpu_seconds);
+  EXPECT_LT(many.wall_seconds, one.wall_seconds);
+  EXPECT_GT(one.efficiency, many.efficiency);
+
+  const std::string text = run(kBenthic + " plan " + (experiment() / "plan.toml").string() +
+                               " --workers 8 --from " + (experiment() / "out").string());
+  EXPECT_THAT(text, HasSubstr("evaluations"));
+  EXPECT_THAT(text, HasSubstr("on 8 workers"));
+  EXPECT_THAT(text, HasSubstr("sbatch --ntasks=9 --time="));
+  const nlohmann::json j = nlohmann::json::parse(
+      run(kBenthic + " plan " + (experiment() / "plan.toml").string() + " --json"));
+  EXPECT_EQ(j.at("runs"), 4);
+  EXPECT_GT(j.at("evaluations").get<double>(), 0.0);
+  EXPECT_THAT(run(kBenthic + " plan " + (experiment() / "plan.toml").string() + " --workers 0"),
+              HasSubstr("--workers"));
+}
+
+}  // namespace
+}  // namespace benthic
