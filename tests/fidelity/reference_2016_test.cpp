@@ -150,7 +150,8 @@ TEST(Reference2016, CellTracesFollowThe2016ProgramUntilRoundingParts) {
   // two_cells, four_cells, eight_cells: their whole trace up to the first death at least.
   for (const Expectation& e :
        {Expectation{"apoptosis", 2}, Expectation{"quiescent", 2}, Expectation{"two_cells", 2},
-        Expectation{"four_cells", 5}, Expectation{"eight_cells", 2}}) {
+        Expectation{"four_cells", 5}, Expectation{"eight_cells", 2},
+        Expectation{"surv56_102cells", 2}, Expectation{"big384", 2}, Expectation{"cap1010", 2}}) {
     const auto theirs = reference_trace(e.name);
     const auto ours = benthic_trace(params, reference_genome(e.name, params), 80000);
     std::size_t agree = 0;
