@@ -11,6 +11,7 @@
 #include "io/job_file.hpp"
 #include "jobs/commands.hpp"
 #include "jobs/cost_model.hpp"
+#include "jobs/farm_model.hpp"
 
 namespace benthic {
 namespace {
@@ -20,6 +21,7 @@ struct PlanArguments {
   int workers = 16;
   std::string from;
   bool json = false;
+  bool farm = false;
 };
 
 std::string human_bytes(double bytes) {
@@ -65,6 +67,9 @@ void add_plan_command(CLI::App& app, const Console& console) {
   command->add_option("--from", args->from,
                       "an experiment directory whose measured evaluation times to use");
   command->add_flag("--json", args->json, "print the plan as one JSON object");
+  command->add_flag("--farm", args->farm,
+                    "also simulate the master/worker farm event by event at 16, 64, 256, 1024 "
+                    "and 4096 workers (and --workers): wall time, efficiency, master load");
   command->callback([args, console] {
     const JobParams job = load_job(args->job.path, args->job.overrides).params;
     const EvaluationTimeModel times =
@@ -78,6 +83,10 @@ void add_plan_command(CLI::App& app, const Console& console) {
         " --time=" + hours_minutes(1.5 * p.wall_seconds) + ":00" +
         " --mem-per-cpu=" + std::to_string(static_cast<long long>(std::ceil(mem / 1048576.0))) +
         "M";
+    std::vector<FarmPrediction> farm;
+    if (args->farm)
+      for (int n : {16, 64, 256, 1024, 4096, args->workers})
+        farm.push_back(simulate_farm(job, times, n, MasterCosts{}));
     if (args->json) {
       nlohmann::ordered_json j{{"job", args->job.path},
                                {"workers", args->workers},
@@ -94,6 +103,11 @@ void add_plan_command(CLI::App& app, const Console& console) {
                                {"checkpoint_bytes", p.checkpoint_bytes},
                                {"trajectory_bytes_at_most", p.trajectory_bytes},
                                {"sbatch", sbatch}};
+      for (const FarmPrediction& f : farm)
+        j["farm"].push_back({{"workers", f.workers},
+                             {"wall_hours", f.wall_seconds / 3600.0},
+                             {"efficiency", f.efficiency},
+                             {"master_utilisation", f.master_utilisation}});
       console.out << j.dump(2) << "\n";
       return;
     }
@@ -114,6 +128,15 @@ void add_plan_command(CLI::App& app, const Console& console) {
                 << human_bytes(p.checkpoint_bytes) << " of checkpoints, at most "
                 << human_bytes(p.trajectory_bytes) << " of trajectories\n"
                 << "submit       " << sbatch << " cluster/experiment.sbatch ...\n";
+    if (!farm.empty()) {
+      console.out << "farm model   (docs/mpi-farm.md, \"Scaling past this machine\")\n"
+                  << "   workers   wall hours   efficiency   master busy\n";
+      for (const FarmPrediction& f : farm) {
+        std::snprintf(line, sizeof line, "%10d %12.3f %11.0f %% %11.0f %%\n", f.workers,
+                      f.wall_seconds / 3600.0, 100.0 * f.efficiency, 100.0 * f.master_utilisation);
+        console.out << line;
+      }
+    }
   });
 }
 

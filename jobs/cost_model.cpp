@@ -57,18 +57,23 @@ EvaluationTimeModel default_time_model(const JobParams& job) {
 
 EvaluationTimeModel measured_time_model(const std::filesystem::path& directory) {
   std::vector<double> sum, count;
+  std::vector<std::vector<double>> samples;
   double bytes = 0, rows = 0, longest = 0, evaluations = 0;
   std::size_t files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(directory / "runs")) {
     if (entry.path().extension() != ".h5") continue;
-    const RunFile run = RunFile::open(entry.path(), h5::Access::read_only);
+    // A running job's run file is read through the copy that is whole right now.
+    const RunFile run =
+        RunFile::open(MirroredRunFile(entry.path()).readable_copy(), h5::Access::read_only);
     const int done = run.generations_done();
     for (int g = 0; g < done; ++g) {
-      if (static_cast<int>(sum.size()) <= g) sum.resize(g + 1, 0.0), count.resize(g + 1, 0.0);
+      if (static_cast<int>(sum.size()) <= g)
+        sum.resize(g + 1, 0.0), count.resize(g + 1, 0.0), samples.resize(g + 1);
       for (const Individual& ind : run.generation(g)) {
         rows += 1;
         if (!ind.needs_evaluation) continue;
         sum[g] += ind.evaluation.seconds, count[g] += 1, evaluations += 1;
+        samples[g].push_back(ind.evaluation.seconds);
         longest = std::max(longest, ind.evaluation.seconds);
       }
     }
@@ -76,8 +81,10 @@ EvaluationTimeModel measured_time_model(const std::filesystem::path& directory) 
     ++files;
   }
   EvaluationTimeModel m;
-  for (std::size_t g = 0; g < sum.size() && count[g] > 0; ++g)
+  for (std::size_t g = 0; g < sum.size() && count[g] > 0; ++g) {
     m.mean_seconds.push_back(sum[g] / count[g]);
+    m.samples.push_back(std::move(samples[g]));
+  }
   if (m.mean_seconds.empty())
     throw std::runtime_error(directory.string() + " holds no finished generation to measure");
   m.max_seconds = longest;

@@ -15,10 +15,11 @@ namespace benthic {
 // Mean wall seconds of one simulated evaluation, generation by generation; generations past the
 // end cost what the last `tail` ones did on average.
 struct EvaluationTimeModel {
-  std::vector<double> mean_seconds;  // by generation
-  double max_seconds = 0;            // the longest evaluation seen (or assumed)
-  double bytes_per_row = 0;          // run-file bytes per individual row
-  std::string source;                // what the numbers are
+  std::vector<double> mean_seconds;          // by generation
+  std::vector<std::vector<double>> samples;  // every measured evaluation time, by generation
+  double max_seconds = 0;                    // the longest evaluation seen (or assumed)
+  double bytes_per_row = 0;                  // run-file bytes per individual row
+  std::string source;                        // what the numbers are
   double at(int generation) const;
 };
 

@@ -16,6 +16,7 @@ enum class Purpose : std::uint64_t {
   cell = 1,  // a cell's draws during an evaluation: (world seed, genome hash, cell id)
   initial_population = 2,  // a run's generation-0 genomes: (run seed, genome index)
   breeding = 3,            // one child's selection, crossover and mutation: (run seed, gen, child)
+  farm_model = 4,          // the farm model's evaluation times (benthic plan; nothing stored)
   test = 99,               // reserved for tests
 };
 

@@ -16,6 +16,7 @@
 #include "io/run_file.hpp"
 #include "io/store_testing.hpp"
 #include "jobs/cost_model.hpp"
+#include "jobs/farm_model.hpp"
 
 namespace benthic {
 namespace {
@@ -98,6 +99,43 @@ TEST(Plan, WallTimeFallsWithWorkersAndTheCommandPrintsThePlan) {
   EXPECT_GT(j.at("evaluations").get<double>(), 0.0);
   EXPECT_THAT(run(kBenthic + " plan " + (experiment() / "plan.toml").string() + " --workers 0"),
               HasSubstr("--workers"));
+}
+
+// One run, one generation of 24 genomes of exactly 1 s each: with 24 workers or more every task
+// runs at once and the wall time is one evaluation plus the master's handling of the results.
+TEST(FarmModel, AGenerationOnEnoughWorkersTakesOneEvaluationAndTheMastersShare) {
+  JobParams job = load_job((experiment() / "plan.toml").string()).params;
+  job.experiment.conditions = {"survival"};
+  job.experiment.runs_per_condition = 1;
+  job.evo.evolution.generations = 1;
+  EvaluationTimeModel times;
+  times.mean_seconds = {1.0};
+  times.samples = {{1.0}};
+  MasterCosts costs;
+  costs.per_result = 0.001, costs.per_generation = 0.5;
+  const FarmPrediction wide = simulate_farm(job, times, 64, costs);
+  EXPECT_NEAR(wide.wall_seconds, 1.0 + 24 * 0.001 + 0.5, 1e-9);
+  EXPECT_DOUBLE_EQ(wide.worker_seconds, 24.0);
+  // One worker: the 24 evaluations in a row (the master's handling overlaps the next one).
+  const FarmPrediction one = simulate_farm(job, times, 1, costs);
+  EXPECT_NEAR(one.wall_seconds, 24.0 + 0.001 + 0.5, 1e-9);
+  EXPECT_GT(one.efficiency, 0.97);
+}
+
+TEST(FarmModel, AnExpensiveMasterBecomesTheBottleneck) {
+  const JobParams job = load_job((experiment() / "plan.toml").string()).params;
+  EvaluationTimeModel times;
+  times.mean_seconds = {0.01};
+  MasterCosts cheap, costly;
+  costly.per_result = 0.01;  // as long as an evaluation
+  const FarmPrediction fast = simulate_farm(job, times, 16, cheap);
+  const FarmPrediction slow = simulate_farm(job, times, 16, costly);
+  EXPECT_GT(slow.master_utilisation, 0.9);
+  EXPECT_LT(slow.efficiency, 0.2);
+  EXPECT_GT(fast.efficiency, slow.efficiency);
+  // Deterministic for a seed.
+  EXPECT_EQ(simulate_farm(job, times, 16, cheap, 7).wall_seconds,
+            simulate_farm(job, times, 16, cheap, 7).wall_seconds);
 }
 
 }  // namespace
