@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <nlohmann/json.hpp>
+#include <functional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -14,220 +14,344 @@
 namespace benthic {
 namespace {
 
-// The world sections of a job's JSON (everything but evolution, novelty, experiment, output,
-// guards): two runs are comparable when these agree.
-nlohmann::json world_part(const std::string& job_json) {
-  nlohmann::json job = nlohmann::json::parse(job_json);
-  for (const char* key : {"evolution", "novelty", "experiment", "output", "guards"}) job.erase(key);
-  return job;
-}
-
-void flatten(const nlohmann::json& j, const std::string& prefix,
-             std::map<std::string, std::string>& out) {
-  if (j.is_object()) {
-    for (const auto& [k, v] : j.items()) flatten(v, prefix.empty() ? k : prefix + "." + k, out);
-  } else {
-    out[prefix] = j.dump();
-  }
-}
-
-std::vector<std::filesystem::path> run_files_of(const std::filesystem::path& input) {
-  namespace fs = std::filesystem;
-  if (!fs::exists(input)) throw std::runtime_error(input.string() + ": no such file or directory");
-  if (!fs::is_directory(input)) return {input};
-  const fs::path runs = input / "runs";
-  if (!fs::is_directory(runs))
-    throw std::runtime_error(input.string() + ": not an experiment directory (no runs/ folder)");
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(runs))
-    if (entry.path().extension() == ".h5") files.push_back(entry.path());
-  std::sort(files.begin(), files.end());
-  if (files.empty()) throw std::runtime_error(runs.string() + ": holds no run file");
-  return files;
-}
-
-std::vector<std::string> conditions_in_order(const std::vector<RunCurve>& runs) {
-  std::vector<std::string> order;
-  for (const RunCurve& r : runs)
-    if (std::find(order.begin(), order.end(), r.condition) == order.end())
-      order.push_back(r.condition);
-  return order;
-}
-
-std::vector<const RunCurve*> runs_of(const std::vector<RunCurve>& runs,
-                                     const std::string& condition) {
-  std::vector<const RunCurve*> out;
-  for (const RunCurve& r : runs)
-    if (r.condition == condition) out.push_back(&r);
-  std::sort(out.begin(), out.end(),
-            [](const RunCurve* x, const RunCurve* y) { return x->seed < y->seed; });
-  return out;
-}
-
 std::string number(double v) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.4g", v);
   return buffer;
 }
 
-}  // namespace
-
-std::vector<RunCurve> load_run_curves(const std::vector<std::filesystem::path>& inputs) {
-  std::vector<RunCurve> curves;
-  for (const auto& input : inputs) {
-    std::vector<std::pair<std::size_t, RunCurve>> of_input;  // by run index: the job's order
-    for (const auto& file : run_files_of(input)) {
-      RunFile run = RunFile::open(file, h5::Access::read_only);
-      const RunFileHeader header = run.header();
-      RunCurve c;
-      c.file = file;
-      c.condition = header.spec.condition;
-      c.seed = header.spec.seed;
-      for (const StatisticsRow& row : run.statistics()) {
-        c.best.push_back(row.stats.best);
-        c.archive_size.push_back(static_cast<double>(row.stats.archive_size));
-      }
-      c.world_json = world_part(header.job_json).dump();
-      of_input.emplace_back(header.spec.index, std::move(c));
-    }
-    std::stable_sort(of_input.begin(), of_input.end(),
-                     [](const auto& x, const auto& y) { return x.first < y.first; });
-    for (auto& [index, c] : of_input) curves.push_back(std::move(c));
-  }
-  return curves;
+std::string p_value(double p) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, p < 0.001 ? "%.2e" : "%.3f", p);
+  return buffer;
 }
 
-std::vector<std::string> differing_world_keys(const std::vector<RunCurve>& runs) {
-  std::set<std::string> differing;
-  if (runs.empty()) return {};
-  std::map<std::string, std::string> first;
-  flatten(nlohmann::json::parse(runs.front().world_json), "", first);
-  for (const RunCurve& r : runs) {
-    std::map<std::string, std::string> other;
-    flatten(nlohmann::json::parse(r.world_json), "", other);
-    for (const auto& [k, v] : first)
-      if (!other.count(k) || other[k] != v) differing.insert(k);
-    for (const auto& [k, v] : other)
-      if (!first.count(k)) differing.insert(k);
+// A CSV field: quoted when it holds a comma, a quote or a line break.
+std::string field(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+double mean_of(const std::vector<double>& v) {
+  double sum = 0;
+  for (double x : v) sum += x;
+  return v.empty() ? 0 : sum / static_cast<double>(v.size());
+}
+
+double median_of(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : quantile(v, 0.5);
+}
+
+std::size_t common_generations(const Comparison& c) {
+  std::size_t reached = SIZE_MAX;
+  for (const RunCurve& r : c.curves) reached = std::min(reached, r.best.size());
+  return c.curves.empty() ? 0 : reached;
+}
+
+std::vector<std::uint64_t> seeds_of(const Comparison& c, const RunGroup& g) {
+  std::vector<std::uint64_t> seeds;
+  for (std::size_t i : g.members) seeds.push_back(c.runs[i].seed);
+  return seeds;  // sorted: members are by seed
+}
+
+bool pairable(const std::vector<std::uint64_t>& a, const std::vector<std::uint64_t>& b) {
+  return a == b && std::adjacent_find(a.begin(), a.end()) == a.end();
+}
+
+}  // namespace
+
+Comparison load_comparison(const std::vector<std::filesystem::path>& inputs,
+                           const GroupingOptions& options) {
+  Comparison c;
+  c.runs = load_stored_runs(inputs);
+  for (const StoredRun& r : c.runs) {
+    const RunFile run =
+        RunFile::open(MirroredRunFile(r.file).readable_copy(), h5::Access::read_only);
+    RunCurve curve;
+    for (const StatisticsRow& row : run.statistics()) {
+      curve.best.push_back(row.stats.best);
+      curve.archive_size.push_back(static_cast<double>(row.stats.archive_size));
+    }
+    c.curves.push_back(std::move(curve));
   }
-  return {differing.begin(), differing.end()};
+  c.grouping = group_runs(c.runs, options);
+  return c;
 }
 
 std::vector<std::pair<std::string, std::vector<QuartileRow>>> survival_quartiles(
-    const std::vector<RunCurve>& runs) {
+    const Comparison& c) {
   std::vector<std::pair<std::string, std::vector<QuartileRow>>> out;
-  for (const std::string& condition : conditions_in_order(runs)) {
-    const auto members = runs_of(runs, condition);
+  for (const RunGroup& g : c.grouping.groups) {
     std::size_t reached = SIZE_MAX;
-    for (const RunCurve* r : members) reached = std::min(reached, r->best.size());
+    for (std::size_t i : g.members) reached = std::min(reached, c.curves[i].best.size());
     std::vector<QuartileRow> rows;
-    for (std::size_t g = 0; g < reached; ++g) {
+    for (std::size_t gen = 0; gen < reached; ++gen) {
       std::vector<double> values;
-      for (const RunCurve* r : members) values.push_back(r->best[g]);
+      for (std::size_t i : g.members) values.push_back(c.curves[i].best[gen]);
       std::sort(values.begin(), values.end());
-      rows.push_back({static_cast<int>(g), values.size(), quantile(values, 0.25),
+      rows.push_back({static_cast<int>(gen), values.size(), quantile(values, 0.25),
                       quantile(values, 0.5), quantile(values, 0.75)});
     }
-    out.emplace_back(condition, std::move(rows));
+    out.emplace_back(g.label, std::move(rows));
   }
   return out;
 }
 
-std::vector<PairwiseTest> pairwise_tests(const std::vector<RunCurve>& runs, int generation,
+std::vector<PairwiseTest> pairwise_tests(const Comparison& c, int generation,
                                          int& used_generation) {
-  std::size_t reached = SIZE_MAX;
-  for (const RunCurve& r : runs) reached = std::min(reached, r.best.size());
-  if (runs.empty() || reached == 0) throw std::runtime_error("compare: no generation stored");
+  const std::size_t reached = common_generations(c);
+  if (reached == 0) throw std::runtime_error("compare: no generation stored");
   if (generation >= static_cast<int>(reached))
     throw std::runtime_error("compare: generation " + std::to_string(generation) +
                              " is not reached by every run (they share 0.." +
                              std::to_string(reached - 1) + ")");
   used_generation = generation < 0 ? static_cast<int>(reached) - 1 : generation;
-  const auto conditions = conditions_in_order(runs);
-  auto sample = [&](const std::string& c) {
+  const auto gen = static_cast<std::size_t>(used_generation);
+  auto sample = [&](const RunGroup& g) {
     std::vector<double> v;
-    for (const RunCurve* r : runs_of(runs, c))
-      v.push_back(r->best[static_cast<std::size_t>(used_generation)]);
+    for (std::size_t i : g.members) v.push_back(c.curves[i].best[gen]);
     return v;
   };
+  const auto& groups = c.grouping.groups;
   std::vector<PairwiseTest> tests;
-  for (std::size_t i = 0; i < conditions.size(); ++i)
-    for (std::size_t j = i + 1; j < conditions.size(); ++j) {
-      const auto a = sample(conditions[i]), b = sample(conditions[j]);
+  for (std::size_t i = 0; i < groups.size(); ++i)
+    for (std::size_t j = i + 1; j < groups.size(); ++j) {
+      const auto a = sample(groups[i]), b = sample(groups[j]);
       PairwiseTest t;
-      t.a = conditions[i], t.b = conditions[j], t.n_a = a.size(), t.n_b = b.size();
-      for (double x : a) t.mean_a += x / static_cast<double>(a.size());
-      for (double x : b) t.mean_b += x / static_cast<double>(b.size());
-      if (a.size() == b.size() && a.size() >= 2) {
-        const TestResult r = paired_t_test(a, b);
-        t.t = r.statistic, t.t_p = r.p_value, t.t_valid = true;
+      t.a = groups[i].label, t.b = groups[j].label, t.n_a = a.size(), t.n_b = b.size();
+      t.mean_a = mean_of(a), t.mean_b = mean_of(b);
+      t.median_a = median_of(a), t.median_b = median_of(b);
+      t.paired = pairable(seeds_of(c, groups[i]), seeds_of(c, groups[j]));
+      if (t.paired) {
+        bool varies = false;
+        for (std::size_t k = 1; k < a.size(); ++k) varies = varies || a[k] - b[k] != a[0] - b[0];
+        if (a.size() >= 2 && varies) {
+          const TestResult r = paired_t_test(a, b);
+          t.t = r.statistic, t.t_p = r.p_value, t.t_dof = static_cast<double>(a.size() - 1);
+          t.t_valid = true;
+        }
+      } else {
+        // Exactly equal values have no variance, whatever rounding makes of their mean.
+        auto constant = [](const std::vector<double>& v) {
+          return std::adjacent_find(v.begin(), v.end(), std::not_equal_to<>()) == v.end();
+        };
+        if (a.size() >= 2 && b.size() >= 2 && !(constant(a) && constant(b))) {
+          const TestResult r = welch_t_test(a, b, t.t_dof);
+          t.t = r.statistic, t.t_p = r.p_value, t.t_valid = true;
+        }
       }
-      const TestResult u = mann_whitney_u(a, b);
-      t.u = u.statistic, t.u_p = u.p_value;
+      std::vector<double> both(a);
+      both.insert(both.end(), b.begin(), b.end());
+      t.u_valid = std::adjacent_find(both.begin(), both.end(), std::not_equal_to<>()) != both.end();
+      if (t.u_valid) {
+        const TestResult u = mann_whitney_u(a, b);
+        t.u = u.statistic, t.u_p = u.p_value;
+      }
       t.a12 = vargha_delaney_a12(a, b);
       tests.push_back(t);
     }
-  std::vector<double> tp, up;
-  for (const auto& t : tests) tp.push_back(t.t_p), up.push_back(t.u_p);
-  const auto tp_holm = holm_adjust(tp), up_holm = holm_adjust(up);
-  for (std::size_t k = 0; k < tests.size(); ++k)
-    tests[k].t_p_holm = tp_holm[k], tests[k].u_p_holm = up_holm[k];
+  // Holm over the valid tests of each kind.
+  auto adjust = [&](bool PairwiseTest::*valid, double PairwiseTest::*p, double PairwiseTest::*out) {
+    std::vector<double> ps;
+    std::vector<std::size_t> where;
+    for (std::size_t k = 0; k < tests.size(); ++k)
+      if (tests[k].*valid) ps.push_back(tests[k].*p), where.push_back(k);
+    const auto adjusted = holm_adjust(ps);
+    for (std::size_t k = 0; k < where.size(); ++k) tests[where[k]].*out = adjusted[k];
+  };
+  adjust(&PairwiseTest::t_valid, &PairwiseTest::t_p, &PairwiseTest::t_p_holm);
+  adjust(&PairwiseTest::u_valid, &PairwiseTest::u_p, &PairwiseTest::u_p_holm);
   return tests;
 }
 
-std::string format_report(const std::vector<RunCurve>& runs, int generation, bool csv) {
+std::string format_report(const Comparison& c, int generation) {
   std::ostringstream out;
-  const auto quartiles = survival_quartiles(runs);
-  if (csv) {
-    out << "condition,generation,runs,q1,median,q3\n";
-    for (const auto& [condition, rows] : quartiles)
-      for (const auto& r : rows)
-        out << condition << ',' << r.generation << ',' << r.runs << ',' << r.q1 << ',' << r.median
-            << ',' << r.q3 << '\n';
-  } else {
-    out << "## Best survival per generation (median [q1, q3] over runs)\n\n";
-    out << "| generation |";
-    for (const auto& [condition, rows] : quartiles)
-      out << ' ' << condition << " (n=" << (rows.empty() ? 0 : rows.front().runs) << ") |";
-    out << "\n|---|";
-    for (std::size_t k = 0; k < quartiles.size(); ++k) out << "---|";
-    out << '\n';
-    std::size_t longest = 0;
-    for (const auto& q : quartiles) longest = std::max(longest, q.second.size());
-    for (std::size_t g = 0; g < longest; ++g) {
-      out << "| " << g << " |";
-      for (const auto& [condition, rows] : quartiles) {
-        if (g < rows.size())
-          out << ' ' << number(rows[g].median) << " [" << number(rows[g].q1) << ", "
-              << number(rows[g].q3) << "] |";
-        else
-          out << " |";
-      }
-      out << '\n';
+  const Grouping& grouping = c.grouping;
+  out << "## Groups\n\n| group | runs | seeds | experiment directories |\n|---|---|---|---|\n";
+  for (const RunGroup& g : grouping.groups) {
+    std::set<std::string> directories;
+    for (std::size_t i : g.members) {
+      const StoredRun& r = c.runs[i];
+      directories.insert(r.experiment_directory.empty() ? r.file.string()
+                                                        : r.experiment_directory.string());
     }
+    std::string seeds, dirs;
+    for (std::uint64_t s : seeds_of(c, g)) {
+      if (!seeds.empty()) seeds += ' ';
+      seeds += std::to_string(s);
+    }
+    for (const std::string& d : directories) {
+      if (!dirs.empty()) dirs += ", ";
+      dirs += d;
+    }
+    out << "| " << g.label << " | " << g.members.size() << " | " << seeds << " | " << dirs
+        << " |\n";
+  }
+  out << "\nGrouped by ";
+  for (std::size_t k = 0; k < grouping.keys.size(); ++k) out << (k ? ", " : "") << grouping.keys[k];
+  out << ".";
+  if (!grouping.between.empty()) {
+    out << " The groups' jobs differ in:";
+    for (const std::string& key : grouping.between) out << ' ' << key;
+    out << '.';
+  }
+  out << '\n';
+  for (const std::string& w : grouping.warnings) out << "\nWarning: " << w << '\n';
+
+  const auto quartiles = survival_quartiles(c);
+  out << "\n## Best survival per generation (median [q1, q3] over runs)\n\n";
+  out << "| generation |";
+  for (const auto& [label, rows] : quartiles)
+    out << ' ' << label << " (n=" << (rows.empty() ? 0 : rows.front().runs) << ") |";
+  out << "\n|---|";
+  for (std::size_t k = 0; k < quartiles.size(); ++k) out << "---|";
+  out << '\n';
+  std::size_t longest = 0;
+  for (const auto& q : quartiles) longest = std::max(longest, q.second.size());
+  for (std::size_t g = 0; g < longest; ++g) {
+    out << "| " << g << " |";
+    for (const auto& [label, rows] : quartiles) {
+      if (g < rows.size())
+        out << ' ' << number(rows[g].median) << " [" << number(rows[g].q1) << ", "
+            << number(rows[g].q3) << "] |";
+      else
+        out << " |";
+    }
+    out << '\n';
   }
   if (quartiles.size() < 2) return out.str();
   int used = 0;
-  const auto tests = pairwise_tests(runs, generation, used);
-  if (csv) {
-    out << "\na,b,generation,n_a,n_b,mean_a,mean_b,t,t_p,t_p_holm,u,u_p,u_p_holm,a12\n";
-    for (const auto& t : tests)
-      out << t.a << ',' << t.b << ',' << used << ',' << t.n_a << ',' << t.n_b << ',' << t.mean_a
-          << ',' << t.mean_b << ',' << (t.t_valid ? number(t.t) : "") << ','
-          << (t.t_valid ? number(t.t_p) : "") << ',' << (t.t_valid ? number(t.t_p_holm) : "") << ','
-          << t.u << ',' << t.u_p << ',' << t.u_p_holm << ',' << t.a12 << '\n';
-  } else {
-    out << "\n## Pairwise tests at generation " << used
-        << " (best survival; Holm-corrected p-values)\n\n"
-           "| a | b | mean a | mean b | paired t | p (Holm) | U | p (Holm) | A12 |\n"
-           "|---|---|---|---|---|---|---|---|---|\n";
-    for (const auto& t : tests)
-      out << "| " << t.a << " | " << t.b << " | " << number(t.mean_a) << " | " << number(t.mean_b)
-          << " | " << (t.t_valid ? number(t.t) : "n/a") << " | "
-          << (t.t_valid ? number(t.t_p_holm) : "n/a") << " | " << number(t.u) << " | "
-          << number(t.u_p_holm) << " | " << number(t.a12) << " |\n";
+  const auto tests = pairwise_tests(c, generation, used);
+  out << "\n## Pairwise tests at generation " << used
+      << " (best survival; p-values Holm-corrected over the table)\n\n"
+         "| a | b | n a | n b | median a | median b | t-test | t | df | p (Holm) | U | p (Holm) "
+         "| A12 |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& t : tests) {
+    out << "| " << t.a << " | " << t.b << " | " << t.n_a << " | " << t.n_b << " | "
+        << number(t.median_a) << " | " << number(t.median_b) << " | "
+        << (t.paired ? "paired by seed" : "Welch, unpaired") << " | ";
+    if (t.t_valid)
+      out << number(t.t) << " | " << number(t.t_dof) << " | " << p_value(t.t_p_holm) << " | ";
+    else
+      out << "not tested | | | ";
+    if (t.u_valid)
+      out << number(t.u) << " | " << p_value(t.u_p_holm) << " | ";
+    else
+      out << "not tested | | ";
+    out << number(t.a12) << " |\n";
+  }
+  bool untested = false;
+  for (const auto& t : tests) untested = untested || !t.t_valid || !t.u_valid;
+  out << "\nt-tests are paired by seed when both groups hold the same seeds, Welch's unpaired "
+         "test otherwise; Mann-Whitney U is unpaired. A12: P(a > b), ties counted half.";
+  if (untested)
+    out << " \"not tested\": no degrees of freedom (fewer than 2 runs, or no variance) or "
+           "every value tied.";
+  out << '\n';
+  return out.str();
+}
+
+std::string quartiles_csv(const Comparison& c) {
+  std::ostringstream out;
+  out << "group";
+  for (const std::string& k : c.grouping.keys) out << ',' << field(k);
+  out << ",generation,runs,q1,median,q3\n";
+  const auto quartiles = survival_quartiles(c);
+  for (std::size_t gi = 0; gi < quartiles.size(); ++gi) {
+    const RunGroup& g = c.grouping.groups[gi];
+    for (const auto& r : quartiles[gi].second) {
+      out << field(g.label);
+      for (const auto& [k, v] : g.values) out << ',' << field(v);
+      out << ',' << r.generation << ',' << r.runs << ',' << exact_number(r.q1) << ','
+          << exact_number(r.median) << ',' << exact_number(r.q3) << '\n';
+    }
   }
   return out.str();
+}
+
+std::string tests_csv(const Comparison& c, int generation) {
+  std::ostringstream out;
+  out << "a,b,generation,n_a,n_b,mean_a,mean_b,median_a,median_b,t_test,t,t_dof,t_p,t_p_holm,u,"
+         "u_p,u_p_holm,a12\n";
+  if (c.grouping.groups.size() < 2) return out.str();
+  int used = 0;
+  for (const auto& t : pairwise_tests(c, generation, used)) {
+    out << field(t.a) << ',' << field(t.b) << ',' << used << ',' << t.n_a << ',' << t.n_b << ','
+        << exact_number(t.mean_a) << ',' << exact_number(t.mean_b) << ','
+        << exact_number(t.median_a) << ',' << exact_number(t.median_b) << ','
+        << (t.paired ? "paired" : "welch") << ',';
+    if (t.t_valid)
+      out << exact_number(t.t) << ',' << exact_number(t.t_dof) << ',' << exact_number(t.t_p) << ','
+          << exact_number(t.t_p_holm) << ',';
+    else
+      out << ",,,,";
+    if (t.u_valid)
+      out << exact_number(t.u) << ',' << exact_number(t.u_p) << ',' << exact_number(t.u_p_holm)
+          << ',';
+    else
+      out << ",,,";
+    out << exact_number(t.a12) << '\n';
+  }
+  return out.str();
+}
+
+nlohmann::ordered_json comparison_json(const Comparison& c, int generation) {
+  nlohmann::ordered_json j;
+  j["grouped_by"] = c.grouping.keys;
+  j["between"] = c.grouping.between;
+  j["warnings"] = c.grouping.warnings;
+  j["groups"] = nlohmann::ordered_json::array();
+  for (const RunGroup& g : c.grouping.groups) {
+    nlohmann::ordered_json group;
+    group["label"] = g.label;
+    nlohmann::ordered_json values = nlohmann::ordered_json::object();
+    for (const auto& [k, v] : g.values) values[k] = v;
+    group["values"] = values;
+    std::set<std::string> conditions;
+    group["runs"] = nlohmann::ordered_json::array();
+    for (std::size_t i : g.members) {
+      const StoredRun& r = c.runs[i];
+      conditions.insert(r.condition);
+      group["runs"].push_back({{"file", std::filesystem::absolute(r.file).string()},
+                               {"experiment", r.experiment},
+                               {"condition", r.condition},
+                               {"seed", r.seed},
+                               {"generations_done", r.generations_done}});
+    }
+    group["condition"] = conditions.size() == 1 ? *conditions.begin() : "";
+    j["groups"].push_back(group);
+  }
+  if (c.grouping.groups.size() >= 2) {
+    int used = 0;
+    const auto tests = pairwise_tests(c, generation, used);
+    j["generation"] = used;
+    j["tests"] = nlohmann::ordered_json::array();
+    for (const auto& t : tests) {
+      nlohmann::ordered_json test{{"a", t.a},
+                                  {"b", t.b},
+                                  {"n_a", t.n_a},
+                                  {"n_b", t.n_b},
+                                  {"paired", t.paired},
+                                  {"t_valid", t.t_valid},
+                                  {"u_valid", t.u_valid},
+                                  {"a12", t.a12}};
+      if (t.t_valid)
+        test["t"] = t.t, test["t_dof"] = t.t_dof, test["t_p"] = t.t_p,
+        test["t_p_holm"] = t.t_p_holm;
+      if (t.u_valid) test["u"] = t.u, test["u_p"] = t.u_p, test["u_p_holm"] = t.u_p_holm;
+      j["tests"].push_back(test);
+    }
+  } else {
+    const std::size_t reached = common_generations(c);
+    j["generation"] =
+        reached == 0 ? -1 : (generation < 0 ? static_cast<int>(reached) - 1 : generation);
+    j["tests"] = nlohmann::ordered_json::array();
+  }
+  return j;
 }
 
 }  // namespace benthic

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -90,6 +91,33 @@ TestResult paired_t_test(std::span<const double> a, std::span<const double> b) {
             mean == 0 ? 1.0 : 0.0};
   const double t = mean / (sd / std::sqrt(n));
   return {t, student_t_two_sided(t, n - 1)};
+}
+
+TestResult welch_t_test(std::span<const double> a, std::span<const double> b, double& dof) {
+  if (a.size() < 2 || b.size() < 2)
+    throw std::invalid_argument("Welch's t-test needs two samples of at least 2 values");
+  auto mean_and_variance = [](std::span<const double> x, double& mean, double& variance) {
+    mean = 0;
+    for (double v : x) mean += v;
+    mean /= static_cast<double>(x.size());
+    double ss = 0;
+    for (double v : x) ss += (v - mean) * (v - mean);
+    variance = ss / static_cast<double>(x.size() - 1);
+  };
+  double ma = 0, va = 0, mb = 0, vb = 0;
+  mean_and_variance(a, ma, va);
+  mean_and_variance(b, mb, vb);
+  const double sa = va / static_cast<double>(a.size()), sb = vb / static_cast<double>(b.size());
+  const auto constant = [](std::span<const double> x) {
+    return std::adjacent_find(x.begin(), x.end(), std::not_equal_to<>()) == x.end();
+  };
+  if (sa + sb == 0 || (constant(a) && constant(b)))
+    throw std::invalid_argument(
+        "Welch's t-test: no variance in either sample, no degrees of freedom");
+  dof = (sa + sb) * (sa + sb) /
+        (sa * sa / static_cast<double>(a.size() - 1) + sb * sb / static_cast<double>(b.size() - 1));
+  const double t = (ma - mb) / std::sqrt(sa + sb);
+  return {t, student_t_two_sided(t, dof)};
 }
 
 TestResult mann_whitney_u(std::span<const double> a, std::span<const double> b) {

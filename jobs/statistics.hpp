@@ -17,6 +17,11 @@ struct TestResult {
 // >= 2; p = 1 (no evidence) when every difference is equal (zero variance).
 TestResult paired_t_test(std::span<const double> a, std::span<const double> b);
 
+// Welch's unpaired t-test (scipy.stats.ttest_ind(equal_var=False)), for samples that cannot be
+// paired. Needs both sizes >= 2 and a non-zero variance in one of them (else there are no degrees
+// of freedom): std::invalid_argument otherwise. `dof` receives the Welch-Satterthwaite degrees.
+TestResult welch_t_test(std::span<const double> a, std::span<const double> b, double& dof);
+
 // Mann-Whitney U, two-sided, normal approximation with tie correction and continuity
 // correction (scipy.stats.mannwhitneyu(method="asymptotic")). U is the first sample's.
 TestResult mann_whitney_u(std::span<const double> a, std::span<const double> b);

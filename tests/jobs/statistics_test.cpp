@@ -46,6 +46,25 @@ TEST(Statistics, PairedTTestEqualsScipy) {
   EXPECT_NEAR(r.p_value, p, 1e-10);
 }
 
+TEST(Statistics, WelchTTestEqualsScipyOnSamplesOfDifferentSizes) {
+  const std::vector<double> a(kA.begin(), kA.begin() + 7);
+  double dof = 0;
+  const TestResult r = welch_t_test(a, kB, dof);
+  std::istringstream in(python("from scipy import stats; r = stats.ttest_ind(" + list(a) + "," +
+                               list(kB) +
+                               ", equal_var=False); print(repr(r.statistic), repr(r.pvalue))"));
+  double t = 0, p = 0;
+  ASSERT_TRUE(in >> t >> p) << "scipy unavailable";
+  EXPECT_NEAR(r.statistic, t, 1e-12 * std::abs(t));
+  EXPECT_NEAR(r.p_value, p, 1e-10);
+  EXPECT_GT(dof, 6.0);
+  EXPECT_LT(dof, 15.0);
+  // No degrees of freedom: refused rather than a meaningless number.
+  const std::vector<double> one{1.0}, same{2.0, 2.0};
+  EXPECT_THROW(welch_t_test(one, kB, dof), std::invalid_argument);
+  EXPECT_THROW(welch_t_test(same, same, dof), std::invalid_argument);
+}
+
 TEST(Statistics, MannWhitneyUEqualsScipyWithTies) {
   const TestResult r = mann_whitney_u(kA, kB);
   std::istringstream in(python("from scipy import stats; r = stats.mannwhitneyu(" + list(kA) + "," +

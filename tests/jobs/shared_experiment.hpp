@@ -1,0 +1,40 @@
+// A small experiment made once for every test process of a test file (ctest runs each test in a
+// process of its own): made under a temporary name in the build tree, then renamed into place;
+// reused while the benthic program is unchanged, remade when it is rebuilt.
+#pragma once
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <system_error>
+
+namespace benthic::test {
+
+inline std::filesystem::path shared_experiment(
+    const std::string& name, const std::function<void(const std::filesystem::path&)>& make) {
+  namespace fs = std::filesystem;
+  const fs::path program = BENTHIC_BINARY_DIR "/jobs/benthic";
+  const auto stamp = fs::last_write_time(program).time_since_epoch().count();
+  const fs::path root = fs::path(BENTHIC_BINARY_DIR) / "test-experiments";
+  const fs::path dir = root / (name + "-" + std::to_string(stamp));
+  if (fs::exists(dir / ".complete")) return dir;
+  fs::create_directories(root);
+  const fs::path made = root / (name + ".making-" + std::to_string(getpid()));
+  fs::remove_all(made);
+  fs::create_directories(made);
+  make(made);
+  std::ofstream(made / ".complete") << "made\n";
+  std::error_code error;
+  fs::rename(made, dir, error);
+  if (error) fs::remove_all(made);  // another process made it first
+  for (const auto& entry : fs::directory_iterator(root)) {
+    const std::string other = entry.path().filename().string();
+    if (entry.path() != dir && other.rfind(name + "-", 0) == 0) fs::remove_all(entry.path(), error);
+  }
+  return dir;
+}
+
+}  // namespace benthic::test
