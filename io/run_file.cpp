@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "io/descriptor_names.hpp"
 #include "io/h5/archive_table.hpp"
 #include "io/h5/atomic_file.hpp"
 #include "io/h5/attribute.hpp"
@@ -91,6 +92,15 @@ RunFile RunFile::create(const std::filesystem::path& path, const RunFileHeader& 
   file.write_scalar<std::string>("job", header.job_json);
   h5::PopulationTable::create(file, header.descriptor_dimension);
   h5::ArchiveTable::create(file, header.descriptor_dimension);
+  // The descriptor's column names (io/descriptor_names.hpp), for readers and `benthic export`;
+  // left out above kMaxNamedColumns (an attribute's 64 KiB limit; Nm2 of 20x20 images is 2000).
+  constexpr std::size_t kMaxNamedColumns = 2048;
+  if (header.descriptor_dimension <= kMaxNamedColumns) {
+    const std::vector<std::string> names =
+        descriptor_names(header.spec.condition, header.descriptor_dimension);
+    for (const char* dataset : {"individuals/descriptor", "archive/descriptor"})
+      write_attribute(file.open_dataset(dataset), "names", names);
+  }
   create_statistics(file);
   file.flush();
   return RunFile(std::move(file));

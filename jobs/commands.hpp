@@ -33,6 +33,8 @@ void add_resume_command(CLI::App& app, const Console& console);
 void add_info_command(CLI::App& app, const Console& console);
 void add_simulate_command(CLI::App& app, const Console& console);
 void add_replay_command(CLI::App& app, const Console& console);
+void add_export_command(CLI::App& app, const Console& console);
+void add_genome_command(CLI::App& app, const Console& console);
 
 // The job a subcommand works on: the JOB.toml positional and its repeatable --set overrides.
 struct JobArguments {

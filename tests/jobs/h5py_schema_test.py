@@ -117,6 +117,18 @@ def check_run(directory, job, entry):
               f"{path}: columns are extendible")
         check(ind["survival"].compression == "gzip" and ind["survival"].fletcher32,
               f"{path}: columns are compressed and checksummed")
+        descriptor_names = list(ind["descriptor"].attrs["names"])
+        if condition == "nm1":
+            expected = [f"nm1_s{k}_{v}" for k in range(5) for v in ("cells", "min_y")]
+        elif condition == "nm2":
+            side = int(round((D // 5) ** 0.5))
+            expected = [f"nm2_s{k}_r{r}_c{c}" for k in range(5) for r in range(side)
+                        for c in range(side)]
+        else:
+            expected = ["nm0_survival", "nm0_max_cells", "nm0_lowest_centre"]
+        check(descriptor_names == expected, f"{path}: descriptor names {descriptor_names[:4]}")
+        check(list(f["archive/descriptor"].attrs["names"]) == expected,
+              f"{path}: archive descriptor names")
         names = list(ind["operator"].attrs["names"])
         check(names == ["initial", "copy", "mutation", "crossover", "crossover+mutation", "elite"],
               f"{path}: operator names {names}")

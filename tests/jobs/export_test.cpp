@@ -1,0 +1,144 @@
+// `benthic export` and `benthic genome` on a small real experiment: every table read back with
+// Python's csv module (and JSON lines with json) equals the run files' values bit for bit
+// (tests/jobs/export_readback.py, with h5py); the descriptor columns carry the run files' names;
+// the grouping keys are columns; a genome written by `benthic genome` re-simulates with
+// `benthic simulate` to the stored survival, bit for bit.
+#include "jobs/shared_experiment.hpp"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace benthic {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string capture(const std::string& command, int& status) {
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
+  std::string out;
+  std::array<char, 512> buffer{};
+  while (fgets(buffer.data(), buffer.size(), pipe.get())) out += buffer.data();
+  status = pclose(pipe.release());
+  return out;
+}
+
+const std::string kBenthic = BENTHIC_BINARY_DIR "/jobs/benthic";
+const std::string kReadback =
+    "/usr/bin/python3 " BENTHIC_SOURCE_DIR "/tests/jobs/export_readback.py";
+
+const fs::path& experiment() {
+  static const fs::path dir = test::shared_experiment("export", [](const fs::path& d) {
+    std::ofstream(d / "tiny.toml")
+        << "preset = \"paper\"\n[experiment]\nname = \"tiny\"\n"
+           "conditions = [\"survival\", \"nm0\", \"nm1\"]\nruns_per_condition = 2\n"
+           "[evolution]\npopulation = 8\ngenerations = 3\n"
+           "[novelty]\nk = 4\n[world]\nduration = 20.0\nmax_cells = 30\n";
+    int status = 0;
+    const std::string out = capture(kBenthic + " run " + (d / "tiny.toml").string() + " --out " +
+                                        (d / "out").string() + " 2>&1",
+                                    status);
+    EXPECT_EQ(status, 0) << out;
+  });
+  return dir;
+}
+
+std::string out_dir() {
+  return (experiment() / "out").string();
+}
+
+class ExportReadsBack : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
+
+TEST_P(ExportReadsBack, BitForBit) {
+  const auto [what, format] = GetParam();
+  const fs::path table = experiment() / (std::string(what) + "." + format);
+  int status = 0;
+  const std::string printed =
+      capture(kBenthic + " export " + out_dir() + " --what " + what + " --format " + format +
+                  " --out " + table.string() + " 2>&1",
+              status);
+  ASSERT_EQ(status, 0) << printed;
+  const std::string out =
+      capture(kReadback + " " + out_dir() + " " + what + " " + table.string() + " 2>&1", status);
+  EXPECT_EQ(status, 0) << out;
+  EXPECT_NE(out.find("values identical"), std::string::npos) << out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Tables, ExportReadsBack,
+                         ::testing::Values(std::pair{"generations", "csv"},
+                                           std::pair{"individuals", "csv"},
+                                           std::pair{"archive", "csv"}, std::pair{"runs", "csv"},
+                                           std::pair{"individuals", "jsonl"},
+                                           std::pair{"generations", "jsonl"}));
+
+TEST(Export, OneHeaderWithNamedDescriptorsAndGroupingKeys) {
+  int status = 0;
+  const std::string csv =
+      capture(kBenthic + " export " + out_dir() + " --what individuals", status);
+  ASSERT_EQ(status, 0);
+  std::istringstream lines(csv);
+  std::string header;
+  std::getline(lines, header);
+  EXPECT_EQ(header.rfind("experiment,directory,run,condition,seed,generation,", 0), 0u) << header;
+  for (const char* name :
+       {"nm0_survival", "nm0_max_cells", "nm0_lowest_centre", "nm1_s0_cells", "nm1_s4_min_y"})
+    EXPECT_NE(header.find(name), std::string::npos) << name;
+  std::string line;
+  while (std::getline(lines, line))
+    EXPECT_NE(line.rfind("experiment,", 0), 0u) << "a second header";
+  // Two experiments that differ in a key: the key is a column.
+  const std::string other = (experiment() / "other").string();
+  const std::string made =
+      capture(kBenthic + " run " + (experiment() / "tiny.toml").string() +
+                  " --set evolution.mutation_rate=0.5 --set experiment.runs_per_condition=1"
+                  " --set experiment.conditions=[\"nm0\"] --force --out " +
+                  other + " 2>&1",
+              status);
+  ASSERT_EQ(status, 0) << made;
+  const std::string both =
+      capture(kBenthic + " export " + out_dir() + " " + other + " --keys world.duration", status);
+  ASSERT_EQ(status, 0);
+  EXPECT_EQ(both.rfind("experiment,directory,run,condition,seed,evolution.mutation_rate,"
+                       "world.duration,generation,",
+                       0),
+            0u)
+      << both.substr(0, 200);
+  EXPECT_NE(both.find(",0.5,20,"), std::string::npos);
+  EXPECT_NE(both.find(",0.75,20,"), std::string::npos);
+}
+
+TEST(Genome, ExportedGenomeResimulatesToTheStoredSurvival) {
+  for (const char* run : {"nm0-1", "nm1-2"}) {
+    const std::string file = out_dir() + "/runs/" + run + ".h5";
+    const fs::path genome = experiment() / (std::string(run) + ".json");
+    const fs::path job = experiment() / (std::string(run) + ".toml");
+    int status = 0;
+    const std::string printed = capture(kBenthic + " genome " + file + " --job-out " +
+                                            job.string() + " > " + genome.string() + " 2>/dev/null",
+                                        status);
+    ASSERT_EQ(status, 0) << printed;
+    const nlohmann::json g = nlohmann::json::parse(std::ifstream(genome));
+    EXPECT_EQ(g["format"], "benthic-genome");
+    const double stored = g["origin"]["survival"].get<double>();
+    const std::string simulated = capture(
+        kBenthic + " simulate " + genome.string() + " --job " + job.string() + " --json", status);
+    ASSERT_EQ(status, 0) << simulated;
+    const nlohmann::json result = nlohmann::json::parse(simulated);
+    EXPECT_EQ(result["survival"].get<double>(), stored) << run << ": " << simulated;
+  }
+  int status = 0;
+  const std::string missing = capture(
+      kBenthic + " genome " + out_dir() + "/runs/nm0-1.h5 --generation 1 --id 99999 2>&1", status);
+  EXPECT_NE(status, 0);
+  EXPECT_NE(missing.find("has no genome 99999"), std::string::npos) << missing;
+}
+
+}  // namespace
+}  // namespace benthic
