@@ -117,6 +117,33 @@ def colours_of(groups):
     return [GROUP_COLOURS[i % len(GROUP_COLOURS)] for i in range(len(groups))]
 
 
+# Median lines cycle through these, so that groups whose medians coincide stay visible (and the
+# figures read in grey).
+LINE_STYLES = ["-", (0, (4, 1.5)), (0, (1, 1)), (0, (4, 1.5, 1, 1.5))]
+
+
+def spread(values, width=0.3):
+    """x offsets for a strip plot: equal (or nearly equal) values side by side, evenly spaced
+    over `width`, centred; a value alone stays on the centre line. Deterministic."""
+    values = np.asarray(values, dtype=float)
+    span = float(values.max() - values.min()) if len(values) else 0.0
+    tolerance = max(span * 0.015, 1e-9 * max(1.0, float(np.abs(values).max(initial=0.0))))
+    offsets = np.zeros(len(values))
+    order = np.argsort(values, kind="stable")
+    start = 0
+    while start < len(order):
+        end = start + 1
+        while end < len(order) and values[order[end]] - values[order[start]] <= tolerance:
+            end += 1
+        count = end - start
+        if count > 1:
+            step = min(width / (count - 1), 0.08)
+            for k, index in enumerate(order[start:end]):
+                offsets[index] = (k - (count - 1) / 2) * step
+        start = end
+    return offsets
+
+
 def save(fig, prefix, name):
     written = []
     for ext in ("pdf", "svg", "png"):
@@ -148,7 +175,7 @@ def band(ax, low, high, **style):
 def survival_figure(groups, colours, prefix):
     fig, ax = plt.subplots(figsize=(COLUMN_WIDTH, 2.5))
     longest = 1
-    for group, colour in zip(groups, colours):
+    for i, (group, colour) in enumerate(zip(groups, colours)):
         runs = group["data"]
         length = min(len(r["best"]) for r in runs)
         if length == 0:
@@ -159,7 +186,8 @@ def survival_figure(groups, colours, prefix):
             steps(ax, curve, color=colour, lw=0.5, alpha=0.4)
         q1, median, q3 = np.percentile(curves, [25, 50, 75], axis=0)
         band(ax, q1, q3, color=colour, alpha=0.2)
-        steps(ax, median, color=colour, lw=1.6, label=f"{group['label']} (n={len(runs)})")
+        steps(ax, median, color=colour, lw=1.6, ls=LINE_STYLES[i % len(LINE_STYLES)],
+              label=f"{group['label']} (n={len(runs)})")
     integer_generations(ax, longest)
     ax.set_ylabel(SURVIVAL_LABEL)
     ax.legend(frameon=False, loc="best")
@@ -196,15 +224,14 @@ def final_figure(groups, colours, comparison, prefix):
     lines = test_lines(tests)
     height = 2.4 + 0.14 * len(lines)
     fig, ax = plt.subplots(figsize=(COLUMN_WIDTH, height))
-    rng = np.random.default_rng(0)  # a fixed jitter: the figure is the same every time
     for i, (group, colour) in enumerate(zip(groups, colours)):
         values = np.array([r["best"][generation] for r in group["data"]])
-        x = i + rng.uniform(-0.12, 0.12, len(values))
+        x = i + spread(values)
         ax.scatter(x, values, s=12, color=colour, edgecolor="white", linewidth=0.4, zorder=3)
         q1, median, q3 = np.percentile(values, [25, 50, 75])
         ax.add_patch(plt.Rectangle((i - 0.25, q1), 0.5, q3 - q1, facecolor=colour, alpha=0.18,
                                    edgecolor="none", zorder=1))
-        ax.plot([i - 0.28, i + 0.28], [median, median], color=colour, lw=1.8, zorder=2)
+        ax.plot([i - 0.28, i + 0.28], [median, median], color=colour, lw=1.2, zorder=2)
     ax.set_xticks(range(len(groups)))
     ax.set_xticklabels([f"{g['label']}\nn={len(g['data'])}" for g in groups])
     ax.set_xlim(-0.6, len(groups) - 0.4)
@@ -228,6 +255,7 @@ def archive_figure(groups, colours, prefix):
     fig, ax = plt.subplots(figsize=(COLUMN_WIDTH, 2.5))
     longest = 1
     for group, colour in with_archive:
+        i = groups.index(group)
         runs = group["data"]
         length = min(len(r["archive_size"]) for r in runs)
         longest = max(longest, length)
@@ -236,7 +264,8 @@ def archive_figure(groups, colours, prefix):
             steps(ax, size, color=colour, lw=0.5, alpha=0.4)
         q1, median, q3 = np.percentile(sizes, [25, 50, 75], axis=0)
         band(ax, q1, q3, color=colour, alpha=0.2)
-        steps(ax, median, color=colour, lw=1.6, label=f"{group['label']} (n={len(runs)})")
+        steps(ax, median, color=colour, lw=1.6, ls=LINE_STYLES[i % len(LINE_STYLES)],
+              label=f"{group['label']} (n={len(runs)})")
     integer_generations(ax, longest)
     ax.yaxis.set_major_locator(MaxNLocator(integer=True))
     ax.set_ylabel("novelty archive size (entries)")
@@ -270,6 +299,8 @@ def descriptor_figures(groups, prefix):
         all_points = np.vstack([np.vstack([descriptor_points(r)[0], r["final"]]) for r in runs])
         x_max = max(float(all_points[:, 0].max()), 1.0) * 1.05
         y_max = max(float(all_points[:, 1].max()), 1.0) * 1.08
+        # Organisms of one cell and of hundreds: cell counts on a log scale (they are >= 1).
+        log_cells = y_max > 60
         kind = ""
         scatter = None
         for ax, run in zip(axes.flat, panels):
@@ -283,21 +314,28 @@ def descriptor_figures(groups, prefix):
             ax.set_title("pooled: " + f"{len(runs)} runs" if run is None
                          else f"{run['condition']}-{run['seed']}", loc="left", fontsize=7)
             ax.set_xlim(-0.03 * x_max, x_max)
-            ax.set_ylim(-0.04 * y_max, y_max)
-            ax.yaxis.set_major_locator(MaxNLocator(integer=True))
+            if log_cells:
+                ax.set_yscale("log")
+                ax.set_ylim(0.7, y_max * 1.6)
+                ax.yaxis.set_major_formatter(matplotlib.ticker.FuncFormatter(
+                    lambda v, _: f"{v:g}"))
+            else:
+                ax.set_ylim(-0.04 * y_max, y_max)
+                ax.yaxis.set_major_locator(MaxNLocator(integer=True))
         for ax in axes.flat[len(panels):]:
             ax.set_visible(False)
         for ax in axes[-1, :]:
             ax.set_xlabel("Nm0 survival (time units)")
         for ax in axes[:, 0]:
-            ax.set_ylabel("Nm0 max cells")
-        fig.suptitle(f"{group['label']}: {kind} coloured by generation of entry; "
-                     f"final population (generation {last}) as black circles",
+            ax.set_ylabel("Nm0 max cells" + (" (log scale)" if log_cells else ""))
+        colour_meaning = "generation of entry" if kind == "archive entries" else "generation"
+        fig.suptitle(f"{group['label']}: {kind} coloured by {colour_meaning}; "
+                     f"final population (generation {last}) circled in black",
                      x=0.0, ha="left", fontsize=7.5)
         fig.tight_layout(rect=(0, 0, 0.9, 0.95))
         cax = fig.add_axes([0.92, 0.15, 0.015, 0.7])
         bar = fig.colorbar(scatter, cax=cax)
-        bar.set_label("generation of entry")
+        bar.set_label(colour_meaning)
         bar.locator = MaxNLocator(integer=True)
         bar.update_ticks()
         written += save(fig, prefix, "descriptors-" + safe(group["label"]))
