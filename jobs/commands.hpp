@@ -36,6 +36,7 @@ void add_replay_command(CLI::App& app, const Console& console);
 void add_export_command(CLI::App& app, const Console& console);
 void add_genome_command(CLI::App& app, const Console& console);
 void add_lineage_command(CLI::App& app, const Console& console);
+void add_report_command(CLI::App& app, const Console& console);
 
 // The job a subcommand works on: the JOB.toml positional and its repeatable --set overrides.
 struct JobArguments {

@@ -3,7 +3,8 @@
 # Says what it installs; installs nothing when everything is present.
 #   tools/install-deps.sh               what building and running benthic needs
 #   tools/install-deps.sh --test-tools  also what the test suite drives for real: a single-node
-#                                       SLURM (label `slurm`) and ParaView under Xvfb (`paraview`)
+#                                       SLURM (label `slurm`), ParaView under Xvfb (`paraview`) and
+#                                       Chromium (the `benthic report` page, rendered headless)
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
@@ -14,10 +15,10 @@ packages=(
   libgtest-dev libgmock-dev
   libbenchmark-dev
   libcli11-dev libtoml11-dev nlohmann-json3-dev
-  python3-h5py python3-matplotlib python3-scipy python3-numpy
+  python3-h5py python3-matplotlib python3-scipy python3-numpy python3-pandas
 )
 case "${1:-}" in
-  --test-tools) packages+=(slurmctld slurmd slurm-client munge paraview python3-paraview xvfb xauth) ;;
+  --test-tools) packages+=(slurmctld slurmd slurm-client munge paraview python3-paraview xvfb xauth chromium) ;;
   "") ;;
   *) echo "install-deps: unknown option '$1' (known: --test-tools)" >&2; exit 2 ;;
 esac

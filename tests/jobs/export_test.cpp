@@ -114,6 +114,29 @@ TEST(Export, OneHeaderWithNamedDescriptorsAndGroupingKeys) {
   EXPECT_NE(both.find(",0.75,20,"), std::string::npos);
 }
 
+// pandas takes every table as it is (skipped where python3-pandas is missing).
+TEST(Export, PandasReadsEveryTableAsItIs) {
+  int status = 0;
+  capture("/usr/bin/python3 -c 'import pandas' 2>/dev/null", status);
+  if (status != 0) GTEST_SKIP() << "python3-pandas is not installed (tools/install-deps.sh)";
+  for (const char* what : {"runs", "generations", "individuals", "archive"}) {
+    const fs::path table = experiment() / (std::string("pandas-") + what + ".csv");
+    capture(kBenthic + " export " + out_dir() + " --what " + what + " --out " + table.string() +
+                " 2>/dev/null",
+            status);
+    ASSERT_EQ(status, 0) << what;
+    const std::string out = capture(
+        "/usr/bin/python3 -c 'import sys, pandas; d = pandas.read_csv(sys.argv[1]); "
+        "assert len(d) > 0 and d.seed.dtype.kind == \"i\"; "
+        "assert \"generation\" not in d or d.generation.dtype.kind == \"i\"; "
+        "assert \"survival\" not in d or d.survival.dtype.kind == \"f\"; "
+        "print(\"rows\", len(d))' " +
+            table.string() + " 2>&1",
+        status);
+    EXPECT_EQ(status, 0) << what << ": " << out;
+  }
+}
+
 TEST(Genome, ExportedGenomeResimulatesToTheStoredSurvival) {
   for (const char* run : {"nm0-1", "nm1-2"}) {
     const std::string file = out_dir() + "/runs/" + run + ".h5";
