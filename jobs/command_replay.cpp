@@ -6,6 +6,7 @@
 #include <bit>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -43,6 +44,8 @@ struct ReplayArguments {
   std::vector<double> times;
   std::string colour = "light";
   bool json = false;
+  std::string movie;  // "": none; OUT.mp4 or OUT.gif
+  double fps = 12;
 };
 
 // The genome a replay is of, as the run file stored it.
@@ -132,6 +135,7 @@ struct Replay {
   SimulationResult traced;  // the same simulation with the trajectory recorder attached
   int frames = 0;
   std::vector<std::string> pictures;
+  std::string movie;
 
   bool survival_matches(const Evaluation& stored) const {
     return same_bits(evaluation.survival, stored.survival);
@@ -174,6 +178,19 @@ void check_paths(const ReplayArguments& args) {
     throw CLI::ValidationError("--out", "'" + args.out + "' must end in .h5");
   if (fs::exists(args.run_file) && fs::exists(out) && fs::equivalent(args.run_file, out))
     throw CLI::ValidationError("--out", "'" + args.out + "' is the run file itself");
+  const fs::path movie(args.movie);
+  if (!args.movie.empty() && movie.extension() != ".mp4" && movie.extension() != ".gif")
+    throw CLI::ValidationError("--movie", "'" + args.movie + "' must end in .mp4 or .gif");
+}
+
+// The movie, made by jobs/organism_movie.py from the trajectory just written.
+std::string make_movie(const ReplayArguments& args) {
+  const std::string command = "/usr/bin/python3 '" BENTHIC_SCRIPTS_DIR "/organism_movie.py' '" +
+                              args.out + "' --out '" + args.movie + "' --fps " + exact(args.fps) +
+                              (args.colour == "light" ? "" : " --colour " + args.colour);
+  if (std::system((command + " >&2").c_str()) != 0)
+    throw std::runtime_error("the movie script failed: " + command);
+  return args.movie;
 }
 
 // Draws the pictures with jobs/draw_organism.py, which names every file it wrote on a line
@@ -228,6 +245,7 @@ Replay replay(const ReplayArguments& args, const Chosen& chosen) {
   r.frames = h5::read_attribute<std::int32_t>(
       h5::open_schema(args.out, kTrajectorySchema, kTrajectorySchemaVersion), "frames");
   if (!args.png.empty()) r.pictures = draw_pictures(args);
+  if (!args.movie.empty()) r.movie = make_movie(args);
   return r;
 }
 
@@ -278,6 +296,7 @@ Json report_json(const ReplayArguments& args, const Chosen& c, const Replay& r) 
                      {"frames", r.frames},
                      {"frame_interval", std::max(1, job.output.frame_interval)}};
   j["pictures"] = r.pictures;
+  if (!r.movie.empty()) j["movie"] = r.movie;
   return j;
 }
 
@@ -340,6 +359,7 @@ void print_text(std::ostream& out, const ReplayArguments& args, const Chosen& c,
       << std::max(1, job.output.frame_interval) << " steps), " << xdmf_path(args.out).string()
       << "\n";
   for (const std::string& picture : r.pictures) out << "picture    " << picture << "\n";
+  if (!r.movie.empty()) out << "movie      " << r.movie << "\n";
 }
 
 // "best" or a genome id.
@@ -418,6 +438,14 @@ void add_replay_command(CLI::App& app, const Console& console) {
                    "what the pictures' colours show: light, nutrient (the cells' energy levels) "
                    "or state (quiescent or growing); default light")
       ->check(CLI::IsMember({"light", "nutrient", "state"}));
+  command
+      ->add_option("--movie", args->movie,
+                   "also make a movie of the development (every frame, fixed axes, the time in "
+                   "the corner; cells depth-shaded, orange in the mud, blue in the water, or "
+                   "coloured by --colour state|nutrient) with jobs/organism_movie.py and ffmpeg")
+      ->type_name("OUT.mp4|OUT.gif");
+  command->add_option("--fps", args->fps, "the movie's frames per second (default 12)")
+      ->check(CLI::PositiveNumber);
   command->add_flag("--json", args->json,
                     "print one JSON object instead: the individual, the replayed and stored "
                     "evaluations, the trajectory simulation's full results, what matches, the "

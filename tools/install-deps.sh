@@ -15,7 +15,8 @@ packages=(
   libgtest-dev libgmock-dev
   libbenchmark-dev
   libcli11-dev libtoml11-dev nlohmann-json3-dev
-  python3-h5py python3-matplotlib python3-scipy python3-numpy python3-pandas
+  python3-h5py python3-matplotlib python3-scipy python3-numpy python3-pandas python3-pil
+  ffmpeg
 )
 case "${1:-}" in
   --test-tools) packages+=(slurmctld slurmd slurm-client munge paraview python3-paraview xvfb xauth chromium) ;;
