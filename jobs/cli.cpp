@@ -35,6 +35,10 @@ constexpr const char* footer =
     "  benthic info results/paper\n"
     "  benthic compare results/paper --plot figures/paper\n"
     "  benthic replay results/paper/runs/nm0-1.h5 --out best.h5 --png pictures\n"
+    "  benthic export results/paper --what individuals > individuals.csv\n"
+    "  benthic genome results/paper/runs/nm0-1.h5 --job-out job.toml > best.json\n"
+    "  benthic lineage results/paper/runs/nm0-1.h5 --plot figures\n"
+    "  benthic report results/paper --out paper.html\n"
     "\n"
     "Run `benthic SUBCOMMAND --help` for a subcommand's options.\n"
     "Exit status: 0 success, 1 the command failed (e.g. an invalid job), 2 a usage error.";

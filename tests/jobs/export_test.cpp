@@ -119,22 +119,27 @@ TEST(Export, PandasReadsEveryTableAsItIs) {
   int status = 0;
   capture("/usr/bin/python3 -c 'import pandas' 2>/dev/null", status);
   if (status != 0) GTEST_SKIP() << "python3-pandas is not installed (tools/install-deps.sh)";
+  std::string tables;
   for (const char* what : {"runs", "generations", "individuals", "archive"}) {
     const fs::path table = experiment() / (std::string("pandas-") + what + ".csv");
     capture(kBenthic + " export " + out_dir() + " --what " + what + " --out " + table.string() +
                 " 2>/dev/null",
             status);
     ASSERT_EQ(status, 0) << what;
-    const std::string out = capture(
-        "/usr/bin/python3 -c 'import sys, pandas; d = pandas.read_csv(sys.argv[1]); "
-        "assert len(d) > 0 and d.seed.dtype.kind == \"i\"; "
-        "assert \"generation\" not in d or d.generation.dtype.kind == \"i\"; "
-        "assert \"survival\" not in d or d.survival.dtype.kind == \"f\"; "
-        "print(\"rows\", len(d))' " +
-            table.string() + " 2>&1",
-        status);
-    EXPECT_EQ(status, 0) << what << ": " << out;
+    tables += ' ';
+    tables += table.string();
   }
+  const std::string out = capture(
+      "/usr/bin/python3 -c 'import sys, pandas\n"
+      "for path in sys.argv[1:]:\n"
+      "    d = pandas.read_csv(path)\n"
+      "    assert len(d) > 0 and d.seed.dtype.kind == \"i\", path\n"
+      "    assert \"generation\" not in d or d.generation.dtype.kind == \"i\", path\n"
+      "    assert \"survival\" not in d or d.survival.dtype.kind == \"f\", path\n"
+      "    print(path, len(d))' " +
+          tables + " 2>&1",
+      status);
+  EXPECT_EQ(status, 0) << out;
 }
 
 TEST(Genome, ExportedGenomeResimulatesToTheStoredSurvival) {

@@ -74,7 +74,9 @@ TEST(Lineage, AncestryIsAChainOfFirstParentsToTheBest) {
   EXPECT_EQ(rows[1][3], "initial");
   for (std::size_t r = 1; r < rows.size(); ++r) {
     EXPECT_EQ(rows[r][0], std::to_string(r - 1));
-    if (r > 1) EXPECT_EQ(rows[r][5], rows[r - 1][2]) << "parent_1 is the previous row's id";
+    if (r > 1) {
+      EXPECT_EQ(rows[r][5], rows[r - 1][2]) << "parent_1 is the previous row's id";
+    }
   }
   // The last row is the best of the last generation: the export's highest survival there.
   const auto individuals = csv_rows(

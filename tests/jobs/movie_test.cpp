@@ -34,7 +34,7 @@ const fs::path& experiment() {
                                       "conditions = [\"survival\"]\nruns_per_condition = 1\n"
                                       "[evolution]\npopulation = 8\ngenerations = 3\n"
                                       "[world]\nduration = 20.0\nmax_cells = 40\n"
-                                      "[output]\ntrajectory_every = 0\nframe_interval = 150\n";
+                                      "[output]\ntrajectory_every = 0\nframe_interval = 300\n";
     int status = 0;
     const std::string out = capture(kBenthic + " run " + (d / "tiny.toml").string() + " --out " +
                                         (d / "out").string() + " 2>&1",
@@ -74,21 +74,29 @@ TEST(Movie, ReplayMakesAGifAndAnMp4OfTheDevelopment) {
   int status = 0;
   capture("command -v ffmpeg > /dev/null", status);
   const bool ffmpeg = status == 0;
-  for (const char* name : {"organism.gif", "organism.mp4"}) {
-    if (std::string(name).ends_with(".mp4") && !ffmpeg) {
-      std::printf("ffmpeg is not installed: no MP4\n");
-      continue;
-    }
-    const fs::path movie = experiment() / name;
-    fs::remove(movie);
-    const std::string out =
-        capture(kBenthic + " replay " + (experiment() / "out/runs/survival-1.h5").string() +
-                    " --out " + (experiment() / "organism.h5").string() + " --movie " +
-                    movie.string() + " --fps 8 2>&1",
+  // The GIF through `benthic replay --movie`, the MP4 by the script on the same trajectory.
+  const fs::path gif = experiment() / "organism.gif", mp4 = experiment() / "organism.mp4";
+  const fs::path trajectory = experiment() / "organism.h5";
+  fs::remove(gif);
+  fs::remove(mp4);
+  const std::string out =
+      capture(kBenthic + " replay " + (experiment() / "out/runs/survival-1.h5").string() +
+                  " --out " + trajectory.string() + " --movie " + gif.string() + " --fps 8 2>&1",
+              status);
+  ASSERT_EQ(status, 0) << out;
+  EXPECT_NE(out.find("movie      " + gif.string()), std::string::npos) << out;
+  if (ffmpeg) {
+    const std::string made =
+        capture("/usr/bin/python3 " BENTHIC_SOURCE_DIR "/jobs/organism_movie.py " +
+                    trajectory.string() + " --out " + mp4.string() + " 2>&1",
                 status);
-    ASSERT_EQ(status, 0) << out;
-    EXPECT_NE(out.find("movie      " + movie.string()), std::string::npos) << out;
-    ASSERT_TRUE(fs::exists(movie)) << out;
+    ASSERT_EQ(status, 0) << made;
+  } else {
+    std::printf("ffmpeg is not installed: no MP4\n");
+  }
+  for (const fs::path& movie : {gif, mp4}) {
+    if (movie == mp4 && !ffmpeg) continue;
+    ASSERT_TRUE(fs::exists(movie)) << movie;
     const std::string described = describe(movie);
     int frames = 0, width = 0, height = 0;
     char changes[8] = {};

@@ -39,7 +39,7 @@ const fs::path& experiment() {
            "conditions = [\"survival\", \"nm0\"]\nruns_per_condition = 2\n"
            "[evolution]\npopulation = 8\ngenerations = 3\n"
            "[novelty]\nk = 4\n[world]\nduration = 30.0\nmax_cells = 30\n"
-           "[output]\ntrajectory_every = 0\n";
+           "[output]\ntrajectory_every = 0\nframe_interval = 300\n";
     int status = 0;
     std::string out = capture(kBenthic + " run " + (d / "tiny.toml").string() + " --out " +
                                   (d / "out").string() + " 2>&1",

@@ -1,8 +1,12 @@
 // A small experiment made once for every test process of a test file (ctest runs each test in a
 // process of its own): made under a temporary name in the build tree, then renamed into place;
-// reused while the benthic program is unchanged, remade when it is rebuilt.
+// reused while the benthic program is unchanged, remade when it is rebuilt. Processes that start
+// together (ctest -j) wait for the one that makes it (flock on NAME.lock) instead of each making
+// their own.
 #pragma once
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -22,6 +26,15 @@ inline std::filesystem::path shared_experiment(
   const fs::path dir = root / (name + "-" + std::to_string(stamp));
   if (fs::exists(dir / ".complete")) return dir;
   fs::create_directories(root);
+  const int lock = ::open((root / (name + ".lock")).c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
+  if (lock >= 0) ::flock(lock, LOCK_EX);  // released when the descriptor closes
+  struct Unlock {
+    int fd;
+    ~Unlock() {
+      if (fd >= 0) ::close(fd);
+    }
+  } unlock{lock};
+  if (fs::exists(dir / ".complete")) return dir;  // made while this process waited
   const fs::path made = root / (name + ".making-" + std::to_string(getpid()));
   fs::remove_all(made);
   fs::create_directories(made);
@@ -32,7 +45,8 @@ inline std::filesystem::path shared_experiment(
   if (error) fs::remove_all(made);  // another process made it first
   for (const auto& entry : fs::directory_iterator(root)) {
     const std::string other = entry.path().filename().string();
-    if (entry.path() != dir && other.rfind(name + "-", 0) == 0) fs::remove_all(entry.path(), error);
+    if (entry.path() != dir && other.rfind(name + "-", 0) == 0 && other != name + ".lock")
+      fs::remove_all(entry.path(), error);
   }
   return dir;
 }
