@@ -41,6 +41,7 @@ void add_compare_command(CLI::App& app, const Console& console) {
     bool allow_differences = false;
     std::vector<std::string> labels;
     std::vector<std::string> group_by;
+    std::vector<std::string> where;
     std::string plot;
     std::string name;
   };
@@ -66,7 +67,7 @@ void add_compare_command(CLI::App& app, const Console& console) {
       "directories (an array job's DIR, holding DIR/task-*).\n"
       "Examples:\n"
       "  benthic compare results/paper\n"
-      "  benthic compare results/mr05 results/mr075 --generation 100\n"
+      "  benthic compare results/mr05 results/mr075 --where condition=nm0 --generation 100\n"
       "  benthic compare results/a results/b --label results/a=low --label results/b=high\n"
       "  benthic compare results/a results/b --group-by evolution.mutation_rate,condition\n"
       "  benthic compare results/array --csv > quartiles.csv\n"
@@ -84,6 +85,11 @@ void add_compare_command(CLI::App& app, const Console& console) {
                    "group by these job keys instead of (experiment, condition)")
       ->delimiter(',')
       ->type_name("KEY[,KEY]");
+  command
+      ->add_option("--where", o->where,
+                   "only the runs whose KEY has VALUE (repeatable; any key --group-by takes): "
+                   "--where condition=nm0")
+      ->type_name("KEY=VALUE");
   command->add_flag("--allow-differences,--force", o->allow_differences,
                     "compare even when runs differ in keys that are not grouped by (warned)");
   auto* csv = command->add_flag("--csv", o->csv,
@@ -113,6 +119,7 @@ void add_compare_command(CLI::App& app, const Console& console) {
     }
     options.group_by = o->group_by;
     options.allow_differences = o->allow_differences;
+    options.where = o->where;
     const std::vector<std::filesystem::path> inputs(o->inputs.begin(), o->inputs.end());
     const Comparison comparison = load_comparison(inputs, options);
     // The Markdown report says them itself; a CSV table cannot.

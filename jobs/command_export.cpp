@@ -15,6 +15,7 @@ void add_export_command(CLI::App& app, const Console& console) {
     std::vector<std::string> inputs;
     ExportOptions export_options;
     std::string out;
+    std::vector<std::string> where;
   };
   auto o = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
@@ -59,11 +60,15 @@ void add_export_command(CLI::App& app, const Console& console) {
   command->add_option("--keys", o->export_options.keys, "more job keys as columns")
       ->delimiter(',')
       ->type_name("KEY[,KEY]");
+  command
+      ->add_option("--where", o->where,
+                   "only the runs whose KEY has VALUE (repeatable): --where condition=nm0")
+      ->type_name("KEY=VALUE");
   command->add_option("--out", o->out, "write to this file instead of the standard output")
       ->type_name("FILE");
   command->callback([o, console] {
     const std::vector<std::filesystem::path> inputs(o->inputs.begin(), o->inputs.end());
-    const std::vector<StoredRun> runs = load_stored_runs(inputs);
+    const std::vector<StoredRun> runs = select_runs(load_stored_runs(inputs), o->where);
     if (o->out.empty()) {
       export_table(runs, o->export_options, console.out);
       return;

@@ -142,6 +142,7 @@ void add_report_command(CLI::App& app, const Console& console) {
     int generation = -1;
     std::vector<std::string> labels;
     std::vector<std::string> group_by;
+    std::vector<std::string> where;
     bool allow_differences = false;
   };
   auto o = std::make_shared<Options>();
@@ -176,6 +177,7 @@ void add_report_command(CLI::App& app, const Console& console) {
   command->add_option("--group-by", o->group_by, "as for compare")
       ->delimiter(',')
       ->type_name("KEY[,KEY]");
+  command->add_option("--where", o->where, "as for compare")->type_name("KEY=VALUE");
   command->add_flag("--allow-differences", o->allow_differences, "as for compare");
   command->callback([o, console] {
     GroupingOptions options;
@@ -188,6 +190,7 @@ void add_report_command(CLI::App& app, const Console& console) {
     }
     options.group_by = o->group_by;
     options.allow_differences = o->allow_differences;
+    options.where = o->where;
     const std::vector<fs::path> inputs(o->inputs.begin(), o->inputs.end());
     const Comparison c = load_comparison(inputs, options);
 

@@ -61,12 +61,28 @@ bool pairable(const std::vector<std::uint64_t>& a, const std::vector<std::uint64
   return a == b && std::adjacent_find(a.begin(), a.end()) == a.end();
 }
 
+// A group's value of a key ("0.5"; "0.5, 0.75" when its runs differ, with --allow-differences).
+std::string between_value(const Comparison& c, const RunGroup& g, const std::string& key) {
+  std::vector<std::string> values;
+  for (std::size_t i : g.members) {
+    const auto found = c.runs[i].keys.find(key);
+    const std::string v = found == c.runs[i].keys.end() ? "-" : found->second;
+    if (std::find(values.begin(), values.end(), v) == values.end()) values.push_back(v);
+  }
+  std::string text;
+  for (const std::string& v : values) {
+    if (!text.empty()) text += ", ";
+    text += v;
+  }
+  return text;
+}
+
 }  // namespace
 
 Comparison load_comparison(const std::vector<std::filesystem::path>& inputs,
                            const GroupingOptions& options) {
   Comparison c;
-  c.runs = load_stored_runs(inputs);
+  c.runs = select_runs(load_stored_runs(inputs), options.where);
   for (const StoredRun& r : c.runs) {
     const RunFile run =
         RunFile::open(MirroredRunFile(r.file).readable_copy(), h5::Access::read_only);
@@ -170,7 +186,12 @@ std::vector<PairwiseTest> pairwise_tests(const Comparison& c, int generation,
 std::string format_report(const Comparison& c, int generation) {
   std::ostringstream out;
   const Grouping& grouping = c.grouping;
-  out << "## Groups\n\n| group | runs | seeds | experiment directories |\n|---|---|---|---|\n";
+  // The keys whose values differ between groups, each group's value beside it.
+  out << "## Groups\n\n| group | runs | seeds |";
+  for (const std::string& key : grouping.between) out << ' ' << key << " |";
+  out << " experiment directories |\n|---|---|---|";
+  for (std::size_t k = 0; k < grouping.between.size(); ++k) out << "---|";
+  out << "---|\n";
   for (const RunGroup& g : grouping.groups) {
     std::set<std::string> directories;
     for (std::size_t i : g.members) {
@@ -187,8 +208,9 @@ std::string format_report(const Comparison& c, int generation) {
       if (!dirs.empty()) dirs += ", ";
       dirs += d;
     }
-    out << "| " << g.label << " | " << g.members.size() << " | " << seeds << " | " << dirs
-        << " |\n";
+    out << "| " << g.label << " | " << g.members.size() << " | " << seeds << " | ";
+    for (const std::string& key : grouping.between) out << between_value(c, g, key) << " | ";
+    out << dirs << " |\n";
   }
   out << "\nGrouped by ";
   for (std::size_t k = 0; k < grouping.keys.size(); ++k) out << (k ? ", " : "") << grouping.keys[k];
@@ -323,6 +345,9 @@ nlohmann::ordered_json comparison_json(const Comparison& c, int generation) {
                                {"generations_done", r.generations_done}});
     }
     group["condition"] = conditions.size() == 1 ? *conditions.begin() : "";
+    nlohmann::ordered_json between = nlohmann::ordered_json::object();
+    for (const std::string& key : c.grouping.between) between[key] = between_value(c, g, key);
+    group["between"] = between;
     j["groups"].push_back(group);
   }
   if (c.grouping.groups.size() >= 2) {

@@ -130,11 +130,15 @@ def main():
 
     body.append("<h2>Groups</h2>")
     rows = []
+    between = c.get("between", [])
     for g in c["groups"]:
         seeds = " ".join(str(r["seed"]) for r in g["runs"])
         gens = sorted({r["generations_done"] for r in g["runs"]})
-        rows.append([g["label"], len(g["runs"]), seeds, ", ".join(map(str, gens))])
-    body.append(table(["group", "runs", "seeds", "generations done"], rows, text_columns=(0, 2)))
+        rows.append([g["label"], len(g["runs"]), seeds] +
+                    [g.get("between", {}).get(k, "") for k in between] +
+                    [", ".join(map(str, gens))])
+    body.append(table(["group", "runs", "seeds"] + between + ["generations done"], rows,
+                      text_columns=(0, 2)))
     body.append(f"<p>Grouped by {e(', '.join(c['grouped_by']))}."
                 + (f" The groups' jobs differ in: {e(', '.join(c['between']))}." if c["between"]
                    else "") + "</p>")

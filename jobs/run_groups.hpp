@@ -21,6 +21,7 @@ struct GroupingOptions {
   std::vector<std::pair<std::string, std::string>> labels;
   std::vector<std::string> group_by;  // empty: experiment, condition
   bool allow_differences = false;
+  std::vector<std::string> where;  // KEY=VALUE: only these runs (select_runs)
 };
 
 struct RunGroup {

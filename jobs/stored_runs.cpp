@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
@@ -142,6 +143,38 @@ std::vector<std::string> differing_keys(const std::vector<const StoredRun*>& run
   for (const std::string& k : differing)
     if (!is_bookkeeping_key(k)) out.push_back(k);
   return out;
+}
+
+std::vector<StoredRun> select_runs(std::vector<StoredRun> runs,
+                                   const std::vector<std::string>& conditions) {
+  for (const std::string& condition : conditions) {
+    const auto equals = condition.find('=');
+    if (equals == std::string::npos || equals == 0)
+      throw std::runtime_error("--where " + condition + ": not KEY=VALUE");
+    const std::string key = condition.substr(0, equals), wanted = condition.substr(equals + 1);
+    auto same = [&](const std::string& value) {
+      if (value == wanted) return true;
+      char* end_a = nullptr;
+      char* end_b = nullptr;
+      const double a = std::strtod(value.c_str(), &end_a), b = std::strtod(wanted.c_str(), &end_b);
+      return !value.empty() && !wanted.empty() && *end_a == '\0' && *end_b == '\0' && a == b;
+    };
+    std::vector<StoredRun> kept;
+    std::set<std::string> seen;
+    for (StoredRun& r : runs) {
+      const std::string value = key_value(r, key);
+      seen.insert(value);
+      if (same(value)) kept.push_back(std::move(r));
+    }
+    if (kept.empty()) {
+      std::string values;
+      for (const std::string& v : seen) values += (values.empty() ? "" : ", ") + v;
+      throw std::runtime_error("--where " + condition + ": no run has it (" + key + " is " +
+                               values + ")");
+    }
+    runs = std::move(kept);
+  }
+  return runs;
 }
 
 std::string key_value(const StoredRun& run, const std::string& key) {

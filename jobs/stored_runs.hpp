@@ -54,6 +54,13 @@ std::vector<std::string> differing_keys(const std::vector<const StoredRun*>& run
 // `directory` too. Throws std::runtime_error for an unknown key (with the closest known ones).
 std::string key_value(const StoredRun& run, const std::string& key);
 
+// The runs whose value of every KEY equals VALUE, for each "KEY=VALUE" of `conditions` (keys as
+// key_value takes them: `condition=nm0`, `evolution.mutation_rate=0.5`; numbers compare by
+// value, so 0.50 matches 0.5). Throws std::runtime_error for a malformed condition or an unknown
+// key, and when no run is left.
+std::vector<StoredRun> select_runs(std::vector<StoredRun> runs,
+                                   const std::vector<std::string>& conditions);
+
 // A double as the shortest text that reads back to the same bits ("0.1", "41.66666666666667").
 std::string exact_number(double value);
 

@@ -150,6 +150,27 @@ TEST(Compare, TwoExperimentsAreTwoGroupsLabelledByTheirNames) {
   EXPECT_TRUE(contains(unknown, "/nowhere")) << unknown;
 }
 
+// "Does mutation rate 0.5 beat 0.75 under nm0?" in one command.
+TEST(Compare, WhereKeepsOnlyTheRunsAsked) {
+  int status = 0;
+  const std::string out = capture(
+      kBenthic + " compare " + path("out") + " " + path("mr05") + " --where condition=nm0", status);
+  ASSERT_EQ(status, 0) << out;
+  EXPECT_TRUE(contains(out, "| tiny | mr05 |")) << out;
+  EXPECT_TRUE(contains(out, "| tiny | 3 | 1 2 3 | 0.75 |")) << out;  // the key's value per group
+  EXPECT_TRUE(contains(out, "| mr05 | 3 | 1 2 3 | 0.5 |")) << out;
+  EXPECT_FALSE(contains(out, "survival (n=")) << out;
+  // Numbers compare by value; a value no run has is named with the values there are.
+  const std::string by_value = capture(kBenthic + " compare " + path("out") + " " + path("mr05") +
+                                           " --where evolution.mutation_rate=0.50",
+                                       status);
+  EXPECT_EQ(status, 0) << by_value;
+  const std::string none =
+      capture(kBenthic + " compare " + path("out") + " --where condition=nm3", status);
+  EXPECT_NE(status, 0);
+  EXPECT_TRUE(contains(none, "condition is nm0, survival")) << none;
+}
+
 TEST(Compare, RunsThatDifferInAKeyNotGroupedByAreRefused) {
   int status = 0;
   // Same experiment name, other mutation rate: one group would mix them.
