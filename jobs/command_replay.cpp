@@ -435,9 +435,10 @@ void add_replay_command(CLI::App& app, const Console& console) {
       ->type_name("T1,T2,...");
   command
       ->add_option("--colour", args->colour,
-                   "what the pictures' colours show: light, nutrient (the cells' energy levels) "
-                   "or state (quiescent or growing); default light")
-      ->check(CLI::IsMember({"light", "nutrient", "state"}));
+                   "what the pictures' colours show: light, nutrient (the cells' energy levels), "
+                   "state (quiescent or growing) or place (in the mud or the water); default "
+                   "light")
+      ->check(CLI::IsMember({"light", "nutrient", "state", "place"}));
   command
       ->add_option("--movie", args->movie,
                    "also make a movie of the development (every frame, fixed axes, the time in "

@@ -124,10 +124,7 @@ Json best_organism(const Comparison& c, const RunGroup& group, const fs::path& w
     run_or_throw(replay);
   }
   j["trajectory"] = trajectory.string();
-  j["pictures"] =
-      written_by("/usr/bin/python3 " + shell_quoted(BENTHIC_SCRIPTS_DIR "/draw_organism.py") + " " +
-                 shell_quoted(trajectory) + " --out " + shell_quoted(work / ("organism-" + name)) +
-                 " --colour state");
+  j["pictures_directory"] = (work / ("organism-" + name)).string();
   return j;
 }
 
@@ -251,6 +248,16 @@ void add_report_command(CLI::App& app, const Console& console) {
       Json best = best_organism(c, g, work, console);
       if (!best.is_null()) manifest["best"].push_back(best);
     }
+    // Pictures of every best organism on common axes (each fitted to all their trajectories).
+    std::string all_trajectories;
+    for (const Json& best : manifest["best"])
+      all_trajectories += " " + shell_quoted(best["trajectory"].get<std::string>());
+    for (Json& best : manifest["best"])
+      best["pictures"] = written_by(
+          "/usr/bin/python3 " + shell_quoted(BENTHIC_SCRIPTS_DIR "/draw_organism.py") + " " +
+          shell_quoted(best["trajectory"].get<std::string>()) + " --out " +
+          shell_quoted(best["pictures_directory"].get<std::string>()) + " --colour place" +
+          (all_trajectories.empty() ? "" : " --extent-of" + all_trajectories));
     write_text(work / "report.json", manifest.dump(2));
     run_or_throw("/usr/bin/python3 " + shell_quoted(BENTHIC_SCRIPTS_DIR "/make_report.py") + " " +
                  shell_quoted(work / "report.json") + " --out " + shell_quoted(o->out) +

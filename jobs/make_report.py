@@ -206,7 +206,8 @@ def main():
         pictures = pngs(b["pictures"])
         if pictures:
             body.append('<div class="pair">' + "".join(
-                image(p, os.path.basename(p), "side (x-y) and top (x-z) views; colour: state")
+                image(p, os.path.basename(p), "side (x-y) and top (x-z) views, on the axes of "
+                      "every group's best; orange: in the mud, blue: in the water")
                 for p in pictures[:4]) + "</div>")
         for p in pngs(b["lineage_figures"]):
             body.append(image(p, os.path.basename(p), "survival and cells along its lineage "
