@@ -1,6 +1,7 @@
 // `benthic compare DIR|RUN.h5...`: Figure 1 and Table 2 of the paper from stored runs of any
 // experiments, grouped by (experiment, condition) or by job keys.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <memory>
@@ -11,10 +12,21 @@
 namespace benthic {
 namespace {
 
-// "survival-vs-nm0": the comparison's name from its groups' labels, safe in a file name.
+// "survival-vs-nm0", "mr05-vs-mr075_survival-vs-nm0": for each grouping key whose value varies,
+// its values joined by -vs-; safe in a file name.
 std::string default_name(const Comparison& c) {
   std::string name;
-  for (const RunGroup& g : c.grouping.groups) name += (name.empty() ? "" : "-vs-") + g.label;
+  const auto& groups = c.grouping.groups;
+  for (std::size_t k = 0; k < c.grouping.keys.size(); ++k) {
+    std::vector<std::string> values;
+    for (const RunGroup& g : groups)
+      if (std::find(values.begin(), values.end(), g.values[k].second) == values.end())
+        values.push_back(g.values[k].second);
+    if (values.size() < 2 && groups.size() > 1) continue;
+    std::string part;
+    for (const std::string& v : values) part += (part.empty() ? "" : "-vs-") + v;
+    name += (name.empty() ? "" : "_") + part;
+  }
   std::string safe;
   for (char ch : name)
     safe += (std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '.' || ch == '_')

@@ -205,13 +205,16 @@ def test_lines(tests):
         parts = []
         if t.get("t_valid"):
             kind = "paired t" if t["paired"] else "Welch t"
-            parts.append(f"{kind}({t['t_dof']:.3g}) = {t['t']:.3g}, p = {t['t_p_holm']:.3g}")
+            parts.append(f"{kind}({t['t_dof']:.3g}) = {t['t']:.3g}, p = {t['t_p_holm']:.3g} "
+                         f"{stars(t['t_p_holm'])}")
         else:
             parts.append("t: not tested (no df)")
         if t.get("u_valid"):
             parts.append(f"U = {t['u']:.4g}, p = {t['u_p_holm']:.3g} {stars(t['u_p_holm'])}")
         parts.append(f"A12 = {t['a12']:.2f}")
         lines.append(f"{t['a']} vs {t['b']}: " + "; ".join(parts))
+    if lines:
+        lines.append("p Holm-corrected; * < 0.05, ** < 0.01, *** < 0.001, n.s. not significant")
     return lines
 
 
@@ -223,7 +226,8 @@ def final_figure(groups, colours, comparison, prefix):
     tests = comparison.get("tests", [])
     lines = test_lines(tests)
     height = 2.4 + 0.14 * len(lines)
-    fig, ax = plt.subplots(figsize=(COLUMN_WIDTH, height))
+    # One column for up to four groups, two beyond.
+    fig, ax = plt.subplots(figsize=(COLUMN_WIDTH if len(groups) <= 4 else 2 * COLUMN_WIDTH, height))
     for i, (group, colour) in enumerate(zip(groups, colours)):
         values = np.array([r["best"][generation] for r in group["data"]])
         x = i + spread(values)
@@ -233,17 +237,19 @@ def final_figure(groups, colours, comparison, prefix):
                                    edgecolor="none", zorder=1))
         ax.plot([i - 0.28, i + 0.28], [median, median], color=colour, lw=1.2, zorder=2)
     ax.set_xticks(range(len(groups)))
-    ax.set_xticklabels([f"{g['label']}\nn={len(g['data'])}" for g in groups])
+    # "mr05/nm0" on two lines: labels of several experiments stay apart.
+    labels = [g["label"].replace("/", "\n") + f"\nn={len(g['data'])}" for g in groups]
+    ax.set_xticklabels(labels)
     ax.set_xlim(-0.6, len(groups) - 0.4)
     ax.set_ylabel(SURVIVAL_LABEL)
     ax.set_title(f"generation {generation}: runs (points), median (bar), quartiles (box)",
                  loc="left", fontsize=7)
     if lines:
-        fig.text(0.0, 0.0, "\n".join(lines), ha="left", va="top", fontsize=6.5,
-                 transform=ax.transAxes, clip_on=False)
-        fig.subplots_adjust(bottom=0.1 + 0.05 * len(lines))
-        # Move the caption below the tick labels.
-        fig.texts[-1].set_position((0.0, -0.22))
+        # Below the tick labels, whatever their number of lines (the saved figure grows to fit).
+        tick_lines = max(label.count("\n") + 1 for label in labels)
+        ax.annotate("\n".join(lines), xy=(0, 0), xycoords="axes fraction",
+                    xytext=(0, -(tick_lines * 8.5 + 8)), textcoords="offset points", ha="left",
+                    va="top", fontsize=6.5, annotation_clip=False)
     return save(fig, prefix, "final")
 
 
@@ -307,8 +313,10 @@ def descriptor_figures(groups, prefix):
             members = runs if run is None else [run]
             for r in members:
                 points, generations, kind = descriptor_points(r)
+                # Rasterised in the PDF and SVG: a paper-sized survival run is 60,000 points.
                 scatter = ax.scatter(points[:, 0], points[:, 1], c=generations, cmap="viridis",
-                                     vmin=0, vmax=max(last, 1), s=7, linewidths=0, alpha=0.85)
+                                     vmin=0, vmax=max(last, 1), s=7, linewidths=0, alpha=0.85,
+                                     rasterized=True)
                 ax.scatter(r["final"][:, 0], r["final"][:, 1], s=12, facecolors="none",
                            edgecolors="black", linewidths=0.5)
             ax.set_title("pooled: " + f"{len(runs)} runs" if run is None
