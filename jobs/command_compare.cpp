@@ -8,6 +8,7 @@
 
 #include "jobs/commands.hpp"
 #include "jobs/compare.hpp"
+#include "jobs/shell_quote.hpp"
 
 namespace benthic {
 namespace {
@@ -153,9 +154,10 @@ void add_compare_command(CLI::App& app, const Console& console) {
                  comparison_json(comparison, o->generation).dump(2) + "\n");
       write_text(prefix.string() + "-quartiles.csv", quartiles_csv(comparison));
       write_text(prefix.string() + "-tests.csv", tests_csv(comparison, o->generation));
-      const std::string command_line = "/usr/bin/python3 '" BENTHIC_SCRIPTS_DIR
-                                       "/plot_runs.py' --comparison '" +
-                                       prefix.string() + ".json' --out '" + prefix.string() + "'";
+      const std::string command_line = "/usr/bin/python3 " +
+                                       shell_quoted(BENTHIC_SCRIPTS_DIR "/plot_runs.py") +
+                                       " --comparison " + shell_quoted(prefix.string() + ".json") +
+                                       " --out " + shell_quoted(prefix.string());
       if (std::system(command_line.c_str()) != 0)
         throw std::runtime_error("the plot script failed: " + command_line);
     }

@@ -18,6 +18,7 @@
 #include "jobs/commands.hpp"
 #include "jobs/compare.hpp"
 #include "jobs/lineage.hpp"
+#include "jobs/shell_quote.hpp"
 #include "jobs/stored_genome.hpp"
 
 namespace benthic {
@@ -32,10 +33,8 @@ void write_text(const fs::path& path, const std::string& text) {
   if (!out.flush()) throw std::runtime_error(path.string() + ": cannot write");
 }
 
-std::string shell_quoted(const fs::path& path) {  // for sh -c
-  std::string text = "'";
-  for (char c : path.string()) text += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return text + "'";
+std::string shell_quoted(const fs::path& path) {
+  return benthic::shell_quoted(path.string());  // the string overload, not this one
 }
 
 void run_or_throw(const std::string& command) {
