@@ -4,7 +4,10 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <fstream>
+#include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <vector>
 
 #include "io/genome_file.hpp"
 #include "io/job_file.hpp"
@@ -12,6 +15,34 @@
 #include "jobs/stored_genome.hpp"
 
 namespace benthic {
+namespace {
+
+void flatten(const nlohmann::json& j, const std::string& prefix,
+             std::map<std::string, std::string>& out) {
+  if (j.is_object())
+    for (const auto& [k, v] : j.items()) flatten(v, prefix.empty() ? k : prefix + "." + k, out);
+  else
+    out[prefix] = j.dump();
+}
+
+// The keys of the world and guards (what `benthic simulate` takes from a job) in which `job`
+// differs from its preset's defaults: none, and simulate reproduces the run without --job.
+std::vector<std::string> world_differences(const JobParams& job) {
+  const ResolvedJob defaults =
+      parse_job("", "the preset's defaults", {"preset=" + std::string(enum_name(job.preset))});
+  std::map<std::string, std::string> mine, theirs;
+  flatten(nlohmann::json::parse(job_to_json(job)), "", mine);
+  flatten(nlohmann::json::parse(job_to_json(defaults.params)), "", theirs);
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : mine) {
+    const bool bookkeeping = k.rfind("evolution.", 0) == 0 || k.rfind("novelty.", 0) == 0 ||
+                             k.rfind("experiment.", 0) == 0 || k.rfind("output.", 0) == 0;
+    if (!bookkeeping && (!theirs.count(k) || theirs[k] != v)) keys.push_back(k);
+  }
+  return keys;
+}
+
+}  // namespace
 
 void add_genome_command(CLI::App& app, const Console& console) {
   struct Options {
@@ -79,6 +110,23 @@ void add_genome_command(CLI::App& app, const Console& console) {
     console.err << "benthic genome: genome " << value_of(ind.id) << " of generation "
                 << chosen.generation << " of run " << chosen.header.spec.name()
                 << ", stored survival " << exact_survival(ind.evaluation.survival) << '\n';
+    const std::vector<std::string> differing = world_differences(chosen.job);
+    const std::string genome_file = o->out.empty() ? "GENOME.json" : o->out;
+    if (differing.empty()) {
+      console.err << "benthic genome: the run's world is the " << enum_name(chosen.job.preset)
+                  << " preset's: `benthic simulate " << genome_file
+                  << "` reproduces the stored survival as it is\n";
+    } else {
+      std::string keys;
+      for (std::size_t k = 0; k < differing.size() && k < 5; ++k)
+        keys += (k ? ", " : "") + differing[k];
+      if (differing.size() > 5) keys += ", ...";
+      console.err << "benthic genome: the run's world differs from the preset's defaults (" << keys
+                  << "): `benthic simulate " << genome_file << " --job "
+                  << (o->job_out.empty() ? "JOB.toml" : o->job_out)
+                  << "` reproduces the stored survival"
+                  << (o->job_out.empty() ? " (write JOB.toml with --job-out)" : "") << '\n';
+    }
   });
 }
 

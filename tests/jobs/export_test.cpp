@@ -162,6 +162,15 @@ TEST(Genome, ExportedGenomeResimulatesToTheStoredSurvival) {
     EXPECT_EQ(result["survival"].get<double>(), stored) << run << ": " << simulated;
   }
   int status = 0;
+  // It says what simulate needs to reproduce the run: here the job, whose world.duration (20) is
+  // not the preset's.
+  const std::string said =
+      capture(kBenthic + " genome " + out_dir() + "/runs/nm0-1.h5 --out /dev/null 2>&1", status);
+  EXPECT_EQ(status, 0) << said;
+  EXPECT_NE(said.find("differs from the preset's defaults (world.duration, world.max_cells)"),
+            std::string::npos)
+      << said;
+  EXPECT_NE(said.find("--job JOB.toml` reproduces the stored survival"), std::string::npos) << said;
   const std::string missing = capture(
       kBenthic + " genome " + out_dir() + "/runs/nm0-1.h5 --generation 1 --id 99999 2>&1", status);
   EXPECT_NE(status, 0);
