@@ -2,10 +2,12 @@
 
 #include <cmath>
 
+#include "engine/world/descriptors.hpp"
+
 namespace benthic {
 namespace {
 
-constexpr std::size_t kSnapshotCount = 5;  // engine/world/descriptors.hpp kSnapshots
+constexpr std::size_t kSnapshotCount = kSnapshots;
 
 std::vector<std::string> generic(std::size_t dimension) {
   std::vector<std::string> names;
