@@ -204,9 +204,20 @@ std::string format_report(const Comparison& c, int generation) {
       if (!seeds.empty()) seeds += ' ';
       seeds += std::to_string(s);
     }
-    for (const std::string& d : directories) {
-      if (!dirs.empty()) dirs += ", ";
-      dirs += d;
+    if (directories.size() > 3) {
+      // An array job's DIR/task-*: their common parent and how many.
+      std::filesystem::path common = *directories.begin();
+      common = common.parent_path();
+      for (const std::string& d : directories)
+        while (!common.empty() && std::string(d).rfind(common.string() + "/", 0) != 0)
+          common = common.parent_path();
+      dirs = (common.empty() ? std::string(".") : common.string()) + "/... (" +
+             std::to_string(directories.size()) + " directories)";
+    } else {
+      for (const std::string& d : directories) {
+        if (!dirs.empty()) dirs += ", ";
+        dirs += d;
+      }
     }
     out << "| " << g.label << " | " << g.members.size() << " | " << seeds << " | ";
     for (const std::string& key : grouping.between) out << between_value(c, g, key) << " | ";

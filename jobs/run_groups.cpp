@@ -113,7 +113,9 @@ Grouping group_runs(const std::vector<StoredRun>& runs, const GroupingOptions& o
   for (RunGroup& g : grouping.groups) {
     std::vector<std::string> parts;
     for (std::size_t k = 0; k < grouping.keys.size(); ++k) {
-      if (!varies[k] && grouping.groups.size() > 1) continue;
+      // A key all groups share says nothing; one group of one experiment is its condition.
+      const bool only_group = grouping.groups.size() == 1;
+      if (!varies[k] && (!only_group || (!by_keys && grouping.keys[k] == "experiment"))) continue;
       const std::string& key = grouping.keys[k];
       const std::string& value = g.values[k].second;
       parts.push_back(key == "experiment" || key == "condition" ? value
