@@ -7,7 +7,9 @@
 #include <set>
 #include <stdexcept>
 
+#include "io/job_file.hpp"
 #include "io/key_suggest.hpp"
+#include "io/model_revision_check.hpp"
 #include "io/run_file.hpp"
 
 namespace benthic {
@@ -119,12 +121,22 @@ std::vector<StoredRun> load_stored_runs(const std::vector<fs::path>& inputs) {
     });
     for (StoredRun& r : of_input) all.push_back(std::move(r));
   }
+  // Results of different model revisions are never compared (engine/core/model_revision.hpp).
+  const auto revision = [](const StoredRun& r) {
+    const auto found = r.keys.find(kModelRevisionKey);
+    return found == r.keys.end() ? 1 : std::stoi(found->second);  // absent: before revisions
+  };
+  for (const StoredRun& r : all)
+    if (revision(r) != revision(all.front()))
+      throw std::runtime_error(mixed_model_revisions(
+          all.front().file.string(), revision(all.front()), r.file.string(), revision(r)));
   return all;
 }
 
 bool is_bookkeeping_key(const std::string& key) {
-  return key.rfind("experiment.", 0) == 0 || key.rfind("output.", 0) == 0 ||
-         key == "evolution.generations" || key == "guards.wall_seconds";
+  return key == kModelRevisionKey || key.rfind("experiment.", 0) == 0 ||
+         key.rfind("output.", 0) == 0 || key == "evolution.generations" ||
+         key == "guards.wall_seconds";
 }
 
 std::vector<std::string> differing_keys(const std::vector<const StoredRun*>& runs) {

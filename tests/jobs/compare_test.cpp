@@ -5,6 +5,11 @@
 #include "jobs/compare.hpp"
 #include "jobs/shared_experiment.hpp"
 
+#include <nlohmann/json.hpp>
+
+#include "engine/core/model_revision.hpp"
+#include "io/run_file.hpp"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -310,6 +315,28 @@ TEST(Compare, MissingOrForeignInputsGetAClearError) {
   out = capture(kBenthic + " compare " + foreign.string(), status);
   EXPECT_NE(status, 0);
   EXPECT_TRUE(contains(out, "foreign.h5")) << out;
+}
+
+TEST(Compare, RunsOfDifferentModelRevisionsAreRefusedNamingBoth) {
+  // A copy of a run whose stored job has no model_revision: written before revisions (1).
+  const fs::path old_dir = experiments() / "revision-1";
+  fs::create_directories(old_dir);
+  const fs::path old_file = old_dir / "nm0-1.h5";
+  fs::copy_file(experiments() / "late" / "runs" / "nm0-11.h5", old_file,
+                fs::copy_options::overwrite_existing);
+  {
+    RunFile file = RunFile::open(old_file, h5::Access::read_write);
+    nlohmann::json job = nlohmann::json::parse(file.header().job_json);
+    job.erase("model_revision");
+    file.replace_job(job.dump());
+  }
+  int status = 0;
+  const std::string out =
+      capture(kBenthic + " compare " + path("late") + " " + old_file.string(), status);
+  EXPECT_NE(status, 0) << out;
+  EXPECT_TRUE(contains(out, "cannot mix results of different model revisions")) << out;
+  EXPECT_TRUE(contains(out, "model revision 1")) << out;
+  EXPECT_TRUE(contains(out, "model revision " + std::to_string(kModelRevision))) << out;
 }
 
 TEST(Compare, ADirectoryOfExperimentsIsReadLikeAnArrayJob) {
