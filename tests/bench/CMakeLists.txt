@@ -12,3 +12,6 @@ foreach(name instructions_world_step instructions_small_organisms)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE engine)
 endforeach()
+# The quiescent seed's genome is a 2016 file: read through io.
+add_executable(instructions_quiescent_seed instructions_quiescent_seed.cpp)
+target_link_libraries(instructions_quiescent_seed PRIVATE io)

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "engine/grn/random_genome.hpp"
 #include "engine/world/simulate.hpp"
 #include "evo/breeding.hpp"
 #include "io/genome_file.hpp"
@@ -89,6 +90,40 @@ void BM_EvaluateGrower(benchmark::State& state) {
   state.counters["max_cells"] = max_cells;
 }
 BENCHMARK(BM_EvaluateGrower)->Arg(0)->Arg(1)->Iterations(3)->Unit(benchmark::kMillisecond);
+
+// A quiescent seed: one cell that never divides and draws no random number, 6,251 steps until its
+// light runs out; almost all of its cost is the world's fixed cost per step. /0: the 2016
+// program's quiescent.dna (tests/data/reference-2016) in original-2016 (in the paper preset that
+// genome divides); /1: the paper preset's first quiescent random draw (draw 5 of
+// RandomStream(1, test)), as tests/bench/instructions_quiescent_seed.cpp. No recorder (its frame
+// copies would be most of the time of a one-cell step): the cell-steps are the steps.
+void BM_EvaluateQuiescentSeed(benchmark::State& state) {
+  const bool paper = state.range(0) == 1;
+  const WorldParams params = world_params(paper ? Preset::paper : Preset::original_2016);
+  Genome genome;
+  if (paper) {
+    RandomStream stream(1, Purpose::test);
+    for (int draw = 0; draw <= 5; ++draw)
+      genome = random_genome(params.grn, RandomGenomeShape{}, stream);
+  } else {
+    const auto path = std::filesystem::path(__FILE__).parent_path() / ".." / "data" /
+                      "reference-2016" / "quiescent.dna";
+    genome = load_genome(path, params.grn).genome;
+  }
+  double steps = 0, evaluations = 0;
+  int max_cells = 0;
+  for (auto _ : state) {
+    const SimulationResult r = simulate(params, genome);
+    steps += r.steps, evaluations += 1, max_cells = r.max_cells;
+  }
+  using benchmark::Counter;
+  state.SetLabel(paper ? "paper, draw 5" : "original-2016, quiescent.dna");
+  state.counters["evaluations_per_s"] = Counter(evaluations, Counter::kIsRate);
+  state.counters["ns_per_step"] = Counter(steps * 1e-9, Counter::kIsRate | Counter::kInvert);
+  state.counters["steps_per_evaluation"] = steps / evaluations;
+  state.counters["max_cells"] = max_cells;
+}
+BENCHMARK(BM_EvaluateQuiescentSeed)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace benthic
