@@ -16,6 +16,9 @@ constexpr std::size_t kAbsorbGroup = 32;
 // Sources that reach no farther than this many R_t0 are found through the source index's
 // buckets; the others (drained far below their initial content) are visited for every group.
 constexpr double kNearReach = 1.5;
+// The margin around a single group's box within which the sources that may reach it are kept (a
+// speed knob only).
+constexpr double kKeptMargin = 16.0;
 
 // The squared distance from a box beyond which a source offers nothing, with a wide margin (1e-3
 // relative, against the 1e-9 of the per-cell cutoff), so that every cell in a box farther away
@@ -44,7 +47,8 @@ void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiolog
 }
 
 void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiology& bio,
-                   std::vector<NutrientSource>& sources, AbsorptionScratch& scratch) {
+                   std::vector<NutrientSource>& sources, AbsorptionScratch& scratch,
+                   SourceChanges changes) {
   std::vector<std::uint32_t>& candidates = scratch.candidates;
   std::vector<double>& ratio = scratch.ratio;
   std::vector<double>& peak = scratch.peak;
@@ -71,6 +75,10 @@ void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiolog
     limit[k] = box_reach_limit(ratio[k], reach2, reach_exponent_one);
     scratch.derived_from[k] = s;
     scratch.index.set_reach(k, limit[k]);
+    // A source outside the kept sources that may now reach their box makes them stale.
+    if (scratch.kept_valid && !scratch.kept_mark[k] &&
+        may_reach(s.position, scratch.kept_lo, scratch.kept_hi, limit[k]))
+      scratch.kept_valid = false;
   };
   const bool same_world = same_bits(scratch.reach2, reach2) &&
                           same_bits(scratch.inverse, inverse) &&
@@ -81,8 +89,21 @@ void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiolog
   scratch.reach2 = reach2;
   scratch.inverse = inverse;
   scratch.reach_exponent_one = reach_exponent_one;
-  if (derive_changed_sources(sources, scratch.derived_from, !same_world, refresh))
+  for (const std::uint32_t k : scratch.drained) scratch.drained_mark[k] = 0;
+  scratch.drained.clear();
+  const bool same_sources = scratch.derived_from.size() == sources.size();
+  if (!same_world || !same_sources) {
+    scratch.kept_valid = false;
+    scratch.kept.clear();
+    scratch.kept_mark.assign(sources.size(), 0);
+    scratch.drained_mark.assign(sources.size(), 0);
+  }
+  // Sources that only the last call changed are as it derived them: nothing to compare.
+  if (!(changes == SourceChanges::only_absorption && same_world && same_sources) &&
+      derive_changed_sources(sources, scratch.derived_from, !same_world, refresh)) {
     scratch.index.build(sources, kNearReach * params.nutrient.reach, limit);
+    scratch.kept_valid = false;
+  }
   const std::size_t n = cells.size();
   for (std::size_t first = 0; first < n; first += kAbsorbGroup) {
     const std::size_t last = std::min(n, first + kAbsorbGroup);
@@ -113,10 +134,29 @@ void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiolog
         if (s.content <= 0 || peak[k] <= lowest_level) return;  // skipped by every cell below
         if (!finite_box || may_reach(s.position, lo, hi, limit[k])) candidates.push_back(k);
       };
-      if (finite_box)
+      if (finite_box && n <= kAbsorbGroup) {
+        // One group: its candidates come from the kept sources while its box lies inside
+        // theirs. Every source that may reach the group's box may reach theirs (rounding is
+        // monotonic), so it is among them, and the candidates are the same list.
+        const bool inside = (scratch.kept_lo.array() <= lo.array()).all() &&
+                            (hi.array() <= scratch.kept_hi.array()).all();
+        if (!scratch.kept_valid || !inside) {
+          for (const std::uint32_t k : scratch.kept) scratch.kept_mark[k] = 0;
+          scratch.kept.clear();
+          const Vec3 margin = Vec3::Constant(kKeptMargin);
+          scratch.kept_lo = lo - margin, scratch.kept_hi = hi + margin;
+          scratch.index.for_each_candidate(scratch.kept_lo, scratch.kept_hi, [&](std::uint32_t k) {
+            if (may_reach(sources[k].position, scratch.kept_lo, scratch.kept_hi, limit[k]))
+              scratch.kept.push_back(k), scratch.kept_mark[k] = 1;
+          });
+          scratch.kept_valid = true;
+        }
+        for (const std::uint32_t k : scratch.kept) consider(k);
+      } else if (finite_box) {
         scratch.index.for_each_candidate(lo, hi, consider);
-      else
+      } else {
         for (std::uint32_t k = 0; k < sources.size(); ++k) consider(k);
+      }
     }
     for (std::size_t i = first; i < last; ++i) {
       const double area = cells.free_area[i];
@@ -165,6 +205,7 @@ void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiolog
         const double gained = darcy_transfer(e, dt, area, dp, e.absorption_length);
         s.content -= gained;
         refresh(k);
+        if (!scratch.drained_mark[k]) scratch.drained_mark[k] = 1, scratch.drained.push_back(k);
         level += gained;
       }
       bio.nutrient[i] = level;

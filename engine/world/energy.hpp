@@ -34,12 +34,29 @@ struct AbsorptionScratch {
   double reach2 = 0, inverse = 0;
   bool reach_exponent_one = false;
   SourceIndex index;  // the sources that may reach a group's box
+  // The sources the last call drained, each once, in the order of their first draining.
+  std::vector<std::uint32_t> drained;
+  std::vector<std::uint8_t> drained_mark;  // per source: in `drained`
+  // When all cells form one group: the sources that may reach the box [kept_lo, kept_hi] around
+  // it (valid while kept_valid), with kept_mark per source, from which its candidates are taken
+  // while its box stays inside.
+  bool kept_valid = false;
+  Vec3 kept_lo = Vec3::Zero(), kept_hi = Vec3::Zero();
+  std::vector<std::uint32_t> kept;
+  std::vector<std::uint8_t> kept_mark;
+};
+
+// What changed the sources since the last call with a scratch.
+enum class SourceChanges {
+  unknown,          // anything: every source is compared with what the scratch derived it from
+  only_absorption,  // nothing but that call (whose drains the scratch followed): none compared
 };
 
 // Cell by cell in creation order: light while sensed > level, then nutrient from each source in
 // order whose available nutrient at the cell's centre exceeds its level (drained at once).
 void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiology& bio,
-                   std::vector<NutrientSource>& sources, AbsorptionScratch& scratch);
+                   std::vector<NutrientSource>& sources, AbsorptionScratch& scratch,
+                   SourceChanges changes = SourceChanges::unknown);
 // The same with its own scratch.
 void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiology& bio,
                    std::vector<NutrientSource>& sources);

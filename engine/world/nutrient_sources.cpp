@@ -36,6 +36,9 @@ constexpr double kReachMargin = 1.001;
 // Sources that reach no farther than this many R_t0 are found through the source index's
 // buckets, the others (drained far below their initial content) are visited for every group.
 constexpr double kNearReach = 1.5;
+// The margin around a single sensing group's box within which its candidates are kept (a speed
+// knob only: a cell that moves out of it has its group's candidates collected again).
+constexpr double kKeptMargin = 16.0;
 
 // Differences of f at point +- step along x, y, z, normalised; zero when all are 0.
 template <class Field>
@@ -103,28 +106,49 @@ NutrientField::NutrientField(const NutrientParams& params)
       reach_exponent_(params.reach_exponent),
       near_reach_(kNearReach * params.reach) {}
 
+void NutrientField::derive(std::uint32_t i, const NutrientSource& s) {
+  x_[i] = s.position.x(), y_[i] = s.position.y(), z_[i] = s.position.z();
+  // A source with nothing to give gets content and ratio 0: it then offers max(0, 0) = 0
+  // without a branch in the loop.
+  const bool empty = offers_nothing(s);
+  content_[i] = empty ? 0.0 : s.content;
+  ratio_[i] = empty ? 0.0 : s.content / s.initial;
+  // A_s = 0 once d^e / R_t0^e * r >= 1, i.e. d^2 >= (R_t0^e / r)^(2/e); the margin keeps
+  // rounding near that distance on the safe side.
+  const double zero_power = 1.0 / (inverse_reach_power_ * ratio_[i]);  // d^e at the zero
+  const double zero_sq = reach_exponent_ == 1 ? zero_power * zero_power : zero_power;
+  reach_sq_[i] = empty ? -1.0 : zero_sq * kReachMargin + 1.0;
+  index_.set_reach(i, reach_sq_[i]);
+  // A source outside the kept candidates that now reaches their box makes them stale (one
+  // inside them stays a candidate whatever its reach: the sums test every candidate exactly).
+  if (kept_valid_ && !kept_mark_[i] &&
+      !(box_distance_sq(kept_lo_, kept_hi_, x_[i], y_[i], z_[i]) > reach_sq_[i]))
+    kept_valid_ = false;
+}
+
 void NutrientField::update(std::span<const NutrientSource> sources) {
   const std::size_t n = sources.size();
   x_.resize(n), y_.resize(n), z_.resize(n), content_.resize(n), ratio_.resize(n);
   reach_sq_.resize(n);
+  if (derived_from_.size() != n) kept_valid_ = false, kept_.clear(), kept_mark_.assign(n, 0);
   // Only the sources that changed since the last update are derived again (absorption drains a
   // few of them per step; their positions never change, but are compared all the same).
-  const bool moved = derive_changed_sources(sources, derived_from_, false, [&](std::uint32_t i) {
-    const NutrientSource& s = sources[i];
-    x_[i] = s.position.x(), y_[i] = s.position.y(), z_[i] = s.position.z();
-    // A source with nothing to give gets content and ratio 0: it then offers max(0, 0) = 0
-    // without a branch in the loop.
-    const bool empty = offers_nothing(s);
-    content_[i] = empty ? 0.0 : s.content;
-    ratio_[i] = empty ? 0.0 : s.content / s.initial;
-    // A_s = 0 once d^e / R_t0^e * r >= 1, i.e. d^2 >= (R_t0^e / r)^(2/e); the margin keeps
-    // rounding near that distance on the safe side.
-    const double zero_power = 1.0 / (inverse_reach_power_ * ratio_[i]);  // d^e at the zero
-    const double zero_sq = reach_exponent_ == 1 ? zero_power * zero_power : zero_power;
-    reach_sq_[i] = empty ? -1.0 : zero_sq * kReachMargin + 1.0;
-    index_.set_reach(i, reach_sq_[i]);
-  });
-  if (moved) index_.build(sources, near_reach_, reach_sq_);
+  const bool moved = derive_changed_sources(sources, derived_from_, false,
+                                            [&](std::uint32_t i) { derive(i, sources[i]); });
+  if (moved) index_.build(sources, near_reach_, reach_sq_), kept_valid_ = false;
+}
+
+void NutrientField::update(std::span<const NutrientSource> sources,
+                           std::span<const std::uint32_t> changed) {
+  if (derived_from_.size() != sources.size()) return update(sources);
+  bool moved = false;
+  for (const std::uint32_t i : changed) {
+    if (same_source(derived_from_[i], sources[i])) continue;
+    moved = moved || !same_place(derived_from_[i], sources[i]);
+    derived_from_[i] = sources[i];
+    derive(i, sources[i]);
+  }
+  if (moved) index_.build(sources, near_reach_, reach_sq_), kept_valid_ = false;
 }
 
 template <int kExponent>
@@ -144,9 +168,10 @@ double NutrientField::sum(const Vec3& point, double kappa) const {
 }
 
 template <int kExponent>
-double NutrientField::sum_candidates(const Vec3& point, double kappa) const {
+double NutrientField::sum_candidates(std::span<const std::uint32_t> candidates, const Vec3& point,
+                                     double kappa) const {
   double total = 0.0;
-  for (const std::uint32_t i : candidates_) {
+  for (const std::uint32_t i : candidates) {
     const double d2 = nutrient_distance_sq(x_[i], y_[i], z_[i], point);
     // Beyond reach_sq the source offers exactly 0 (at kappa >= 1), and adding +0 to the sum
     // (never negative) changes nothing: skip the rest of the formula.
@@ -157,11 +182,12 @@ double NutrientField::sum_candidates(const Vec3& point, double kappa) const {
 }
 
 template <int kExponent>
-DoublePair NutrientField::sum_candidates(const Vec3& a, const Vec3& b, double kappa) const {
+DoublePair NutrientField::sum_candidates(std::span<const std::uint32_t> candidates, const Vec3& a,
+                                         const Vec3& b, double kappa) const {
   const DoublePair ax(a.x(), b.x()), ay(a.y(), b.y()), az(a.z(), b.z());
   const DoublePair zero(0.0);
   DoublePair total(0.0);
-  for (const std::uint32_t i : candidates_) {
+  for (const std::uint32_t i : candidates) {
     const DoublePair dx = DoublePair(x_[i]) - ax, dy = DoublePair(y_[i]) - ay,
                      dz = DoublePair(z_[i]) - az;
     const DoublePair d2 = dx * dx + dy * dy + dz * dz;  // nutrient_distance_sq, per lane
@@ -175,13 +201,18 @@ DoublePair NutrientField::sum_candidates(const Vec3& a, const Vec3& b, double ka
   return total;
 }
 
+void NutrientField::collect_candidates(const Vec3& lo, const Vec3& hi,
+                                       std::vector<std::uint32_t>& out) {
+  out.clear();
+  index_.for_each_candidate(lo, hi, [&](std::uint32_t i) {
+    if (box_distance_sq(lo, hi, x_[i], y_[i], z_[i]) <= reach_sq_[i]) out.push_back(i);
+  });
+}
+
 void NutrientField::collect_candidates(std::span<const Vec3> group) {
   Vec3 lo = group[0], hi = group[0];
   for (const Vec3& p : group) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  candidates_.clear();
-  index_.for_each_candidate(lo, hi, [&](std::uint32_t i) {
-    if (box_distance_sq(lo, hi, x_[i], y_[i], z_[i]) <= reach_sq_[i]) candidates_.push_back(i);
-  });
+  collect_candidates(lo, hi, candidates_);
 }
 
 double NutrientField::available(const Vec3& point, double kappa) const {
@@ -189,11 +220,63 @@ double NutrientField::available(const Vec3& point, double kappa) const {
   return reach_exponent_ == 1 ? sum<1>(point, kappa) : sum<2>(point, kappa);
 }
 
+void NutrientField::sense_group(std::span<const Vec3> positions,
+                                std::span<const std::uint32_t> cells,
+                                std::span<const std::uint32_t> candidates,
+                                std::span<double> sensed) const {
+  // Two cells at a time, the last odd one alone.
+  std::size_t g = 0;
+  for (; g + 2 <= cells.size(); g += 2) {
+    const std::uint32_t i = cells[g], j = cells[g + 1];
+    const DoublePair both_sums =
+        reach_exponent_ == 1 ? sum_candidates<1>(candidates, positions[i], positions[j], 1.0)
+                             : sum_candidates<2>(candidates, positions[i], positions[j], 1.0);
+    sensed[i] = lane(both_sums, 0);
+    sensed[j] = lane(both_sums, 1);
+  }
+  if (g < cells.size()) {
+    const std::uint32_t i = cells[g];
+    sensed[i] = reach_exponent_ == 1 ? sum_candidates<1>(candidates, positions[i], 1.0)
+                                     : sum_candidates<2>(candidates, positions[i], 1.0);
+  }
+}
+
 void NutrientField::sense(std::span<const Vec3> positions, std::span<double> sensed) {
   // Candidates keep source order, and every source left out adds exactly +0 to a sum of
   // non-negative terms: the result is the full sum's to the bit, whichever cells share a group.
   // Groups are made of nearby cells (below sense_below, sorted by a coarse cell of space), so
   // that each group's box, and with it its candidate list, stays small.
+  // Few cells make one group in creation order (the order of a group's cells does not matter).
+  group_cells_.clear();
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+  bool single = true;
+  for (std::size_t i = 0; i < positions.size() && single; ++i) {
+    const Vec3& p = positions[i];
+    if (p.y() > sense_below_) continue;
+    lo = group_cells_.empty() ? p : Vec3(lo.cwiseMin(p));
+    hi = group_cells_.empty() ? p : Vec3(hi.cwiseMax(p));
+    group_cells_.push_back(static_cast<std::uint32_t>(i));
+    single = group_cells_.size() <= kSenseGroup;
+  }
+  if (single && lo.allFinite() && hi.allFinite()) {
+    for (std::size_t i = 0; i < positions.size(); ++i)
+      if (positions[i].y() > sense_below_) sensed[i] = 0.0;
+    if (group_cells_.empty()) return;
+    // The kept candidates serve while the group's box lies inside theirs: every source that
+    // reaches the group's box reaches theirs (rounding is monotonic), so it is among them.
+    const bool inside =
+        (kept_lo_.array() <= lo.array()).all() && (hi.array() <= kept_hi_.array()).all();
+    if (!kept_valid_ || !inside) {
+      for (const std::uint32_t k : kept_) kept_mark_[k] = 0;
+      const Vec3 margin = Vec3::Constant(kKeptMargin);
+      kept_lo_ = lo - margin, kept_hi_ = hi + margin;
+      collect_candidates(kept_lo_, kept_hi_, kept_);
+      for (const std::uint32_t k : kept_) kept_mark_[k] = 1;
+      kept_valid_ = true;
+    }
+    sense_group(positions, group_cells_, kept_, sensed);
+    return;
+  }
   order_.clear();
   for (std::size_t i = 0; i < positions.size(); ++i) {
     const Vec3& p = positions[i];
@@ -216,24 +299,13 @@ void NutrientField::sense(std::span<const Vec3> positions, std::span<double> sen
   for (std::size_t first = 0; first < order_.size(); first += kSenseGroup) {
     const std::size_t count = std::min(kSenseGroup, order_.size() - first);
     group_.clear();
-    for (std::size_t g = first; g < first + count; ++g)
+    group_cells_.clear();
+    for (std::size_t g = first; g < first + count; ++g) {
       group_.push_back(positions[order_[g].second]);
+      group_cells_.push_back(order_[g].second);
+    }
     collect_candidates(group_);
-    // Two cells at a time, the last odd one alone.
-    std::size_t g = first;
-    for (; g + 2 <= first + count; g += 2) {
-      const std::uint32_t i = order_[g].second, j = order_[g + 1].second;
-      const DoublePair both_sums = reach_exponent_ == 1
-                                       ? sum_candidates<1>(positions[i], positions[j], 1.0)
-                                       : sum_candidates<2>(positions[i], positions[j], 1.0);
-      sensed[i] = lane(both_sums, 0);
-      sensed[j] = lane(both_sums, 1);
-    }
-    if (g < first + count) {
-      const std::uint32_t i = order_[g].second;
-      sensed[i] = reach_exponent_ == 1 ? sum_candidates<1>(positions[i], 1.0)
-                                       : sum_candidates<2>(positions[i], 1.0);
-    }
+    sense_group(positions, group_cells_, candidates_, sensed);
   }
 }
 
@@ -250,8 +322,8 @@ Vec3 NutrientField::gradient(const Vec3& point) {
   collect_candidates(std::array<Vec3, 2>{point - step, point + step});
   return normalised_central_difference(point, gradient_step_, [&](const Vec3& p) {
     if (p.y() > sense_below_) return 0.0;
-    return reach_exponent_ == 1 ? sum_candidates<1>(p, gradient_kappa_)
-                                : sum_candidates<2>(p, gradient_kappa_);
+    return reach_exponent_ == 1 ? sum_candidates<1>(candidates_, p, gradient_kappa_)
+                                : sum_candidates<2>(candidates_, p, gradient_kappa_);
   });
 }
 

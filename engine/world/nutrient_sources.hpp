@@ -80,6 +80,10 @@ class NutrientField {
 
   // Copies positions and contents; allocates only when the number of sources grows.
   void update(std::span<const NutrientSource> sources);
+  // The same when the sources differ from those of the last update only at the indices in
+  // `changed` (in any order, repeats allowed): only those are compared and derived again. The
+  // first update, or one with another number of sources, derives every source.
+  void update(std::span<const NutrientSource> sources, std::span<const std::uint32_t> changed);
 
   // Sum over sources of A_s(point, kappa), in source order.
   double available(const Vec3& point, double kappa) const;
@@ -87,6 +91,8 @@ class NutrientField {
   double sensed(const Vec3& point) const { return available(point, 1.0); }
   // c_n of every cell: sensed[i] = sensed(positions[i]), to the bit. Groups of consecutive cells
   // sum only the sources that can reach their bounding box: the others would add exactly +0.
+  // When the cells form a single group, its candidates are those of a box around it, kept from
+  // call to call while the cells stay inside that box and no other source comes within reach.
   void sense(std::span<const Vec3> positions, std::span<double> sensed);
   // The normalised central-difference gradient of `available(., gradient_kappa)` sampled at
   // point +- gradient_step along x, y, z; the zero vector when every difference is 0. The
@@ -98,11 +104,20 @@ class NutrientField {
   template <int kExponent>
   double sum(const Vec3& point, double kappa) const;
   template <int kExponent>
-  double sum_candidates(const Vec3& point, double kappa) const;
+  double sum_candidates(std::span<const std::uint32_t> candidates, const Vec3& point,
+                        double kappa) const;
   // The same for two points at once, one per lane.
   template <int kExponent>
-  DoublePair sum_candidates(const Vec3& a, const Vec3& b, double kappa) const;
+  DoublePair sum_candidates(std::span<const std::uint32_t> candidates, const Vec3& a, const Vec3& b,
+                            double kappa) const;
+  // The sources whose reach_sq the box [lo, hi] is within, in source order.
+  void collect_candidates(const Vec3& lo, const Vec3& hi, std::vector<std::uint32_t>& out);
   void collect_candidates(std::span<const Vec3> group);
+  // Sums the cells `cells` (indices into positions) against `candidates`, two at a time.
+  void sense_group(std::span<const Vec3> positions, std::span<const std::uint32_t> cells,
+                   std::span<const std::uint32_t> candidates, std::span<double> sensed) const;
+  // Derives the snapshot of source i from s.
+  void derive(std::uint32_t i, const NutrientSource& s);
 
   double inverse_reach_power_;  // 1 / R_t0^e
   double sense_below_;
@@ -120,6 +135,13 @@ class NutrientField {
   std::vector<std::uint32_t> candidates_;     // sources that may reach the current group of cells
   std::vector<std::pair<std::uint64_t, std::uint32_t>> order_;  // cells below sense_below, by place
   std::vector<Vec3> group_;                                     // positions of the current group
+  std::vector<std::uint32_t> group_cells_;                      // a single group's cells
+  // The single group's kept candidates: the sources within reach of the box [kept_lo_, kept_hi_]
+  // (valid while kept_valid_), with kept_mark_[i] set for each of them.
+  bool kept_valid_ = false;
+  Vec3 kept_lo_ = Vec3::Zero(), kept_hi_ = Vec3::Zero();
+  std::vector<std::uint32_t> kept_;
+  std::vector<std::uint8_t> kept_mark_;
 };
 
 }  // namespace benthic

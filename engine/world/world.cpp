@@ -31,7 +31,12 @@ void World::step() {
   ++steps_;
   // 2. Sensing, 3. energy, 4. morphogen emitters from the last behaviour phase's emissions.
   sense();
-  absorb_energy(params_, cells_, bio_, sources_, absorption_scratch_);
+  // Only absorption changes the sources (its scratch follows every drain); the nutrient field
+  // hears of the sources it drained.
+  absorb_energy(params_, cells_, bio_, sources_, absorption_scratch_,
+                SourceChanges::only_absorption);
+  unseen_drains_.insert(unseen_drains_.end(), absorption_scratch_.drained.begin(),
+                        absorption_scratch_.drained.end());
   exchange_energy(params_, contacts_, bio_);
   morphogens_.rebuild(cells_.position, bio_.emission);
   // 5. GRN inputs (and the division axes of cells whose growth started last step).
@@ -42,8 +47,13 @@ void World::step() {
   behave();
 }
 
+void World::update_nutrient_field() {
+  nutrient_field_.update(sources_, unseen_drains_);
+  unseen_drains_.clear();
+}
+
 void World::sense() {
-  nutrient_field_.update(sources_);
+  update_nutrient_field();
   nutrient_field_.sense(cells_.position, bio_.sensed_nutrient);
   sense_light(params_.light, cells_.position, cells_.radius, bio_.sensed_light, light_scratch_);
 }
@@ -70,7 +80,7 @@ void World::write_grn_inputs() {
     write_inputs(network_, in, grn_.col(i).data());
   }
   // The nutrient gradient reads the sources as absorption left them.
-  if (gradient_needed) nutrient_field_.update(sources_);
+  if (gradient_needed) update_nutrient_field();
   for (std::size_t i = 0; i < n; ++i) {
     if (!bio_.axis_pending[i]) continue;
     bio_.division_axis[i] = division_axis(i);

@@ -48,6 +48,8 @@ class World {
 
  private:
   void sense();
+  // The nutrient field from the sources as they are now.
+  void update_nutrient_field();
   void write_grn_inputs();
   Vec3 division_axis(std::size_t i);
   void behave();
@@ -76,6 +78,7 @@ class World {
   LightScratch light_scratch_;
   ContactAdjacency adjacency_;
   AbsorptionScratch absorption_scratch_;
+  std::vector<std::uint32_t> unseen_drains_;  // sources drained since the field's last update
   std::vector<std::size_t> due_;
   std::vector<std::uint8_t> keep_;
 };

@@ -151,6 +151,44 @@ TEST(NutrientField, SensingAllCellsEqualsSensingEachToTheBit) {
   }
 }
 
+TEST(NutrientField, KeptCandidatesOfAFewCellsFollowMovesAndDrainsToTheBit) {
+  // A few cells (one sensing group, whose candidates are kept from call to call) wander in steps
+  // that sometimes leave the kept box, while sources are drained, some far ones almost to
+  // nothing (their reach grows into the box); the field hears only of the drained sources.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (Preset preset : {Preset::paper, Preset::original_2016}) {
+    const WorldParams params = world_params(preset);
+    std::vector<NutrientSource> sources = generate_nutrient_sources(params);
+    NutrientField field(params.nutrient);
+    field.update(sources);
+    std::vector<Vec3> cells;
+    for (int i = 0; i < 5; ++i) cells.push_back(params.world.seed_position + Vec3{10.0 * i, 0, 0});
+    std::vector<double> sensed(cells.size());
+    int positive = 0;
+    for (int step = 0; step < 400; ++step) {
+      const double stride = step % 50 == 0 ? 60.0 : 2.0;
+      for (Vec3& c : cells)
+        c += stride * Vec3{unit(rng) - 0.5, 0.6 * (unit(rng) - 0.6), unit(rng) - 0.5};
+      std::vector<std::uint32_t> changed;
+      for (int k = 0; k < 3; ++k) {
+        const auto i = static_cast<std::uint32_t>(unit(rng) * static_cast<double>(sources.size()));
+        sources[i].content *= step % 7 == 0 ? 1e-3 : 0.9;
+        changed.push_back(i);
+      }
+      field.update(sources, changed);
+      field.sense(cells, sensed);
+      NutrientField fresh(params.nutrient);
+      fresh.update(sources);
+      for (std::size_t i = 0; i < cells.size(); ++i) {
+        ASSERT_EQ(sensed[i], fresh.sensed(cells[i])) << "step " << step << ", cell " << i;
+        positive += sensed[i] > 0.0;
+      }
+    }
+    EXPECT_GT(positive, 100);
+  }
+}
+
 TEST(AvailableNutrient, NothingAboveSenseBelow) {
   const NutrientParams p = single_source_params(1);
   const NutrientSource s{{0, -60, 0}, 1.0, 1.0};

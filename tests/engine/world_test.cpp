@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <numeric>
+#include <set>
 
 #include "engine/world/energy.hpp"
 #include "genomes.hpp"
@@ -123,6 +124,42 @@ TEST(Energy, SourceLosesExactlyWhatTheCellGains) {
   int drained = 0;
   for (const auto& x : sources) drained += x.content < x.initial;
   EXPECT_GT(drained, 0);
+}
+
+TEST(Energy, AbsorptionTrustingItsOwnDrainsEqualsComparingEverySource) {
+  // A few cells (one group, whose sources are kept from call to call) drift and absorb; with
+  // SourceChanges::only_absorption the scratch compares no source, and a fresh scratch per call
+  // (every source derived anew) must give the same bits.
+  const WorldParams params = world_params(Preset::paper);
+  CellStore cells;
+  CellBiology bio, bio_fresh;
+  for (int i = 0; i < 3; ++i) {
+    cells.add(CellId{static_cast<std::uint32_t>(i)},
+              params.world.seed_position + Vec3{30.0 * i, -20.0 * i, 0}, 1.0, params);
+    bio.add(kNoCell, 0.5, 0.01, CellNoise());
+    bio_fresh.add(kNoCell, 0.5, 0.01, CellNoise());
+  }
+  auto sources = generate_nutrient_sources(params);
+  auto sources_fresh = sources;
+  AbsorptionScratch scratch;
+  std::set<std::uint32_t> drained;
+  for (int step = 0; step < 300; ++step) {
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      cells.position[i] += Vec3{step % 40 == 0 ? 50.0 : 0.5, -0.3, 0.2 * static_cast<double>(i)};
+      bio.nutrient[i] = bio_fresh.nutrient[i] = 0.01 * (step % 5);  // keeps them absorbing
+    }
+    absorb_energy(params, cells, bio, sources, scratch, SourceChanges::only_absorption);
+    absorb_energy(params, cells, bio_fresh, sources_fresh);
+    drained.insert(scratch.drained.begin(), scratch.drained.end());
+    for (std::size_t i = 0; i < cells.size(); ++i)
+      ASSERT_EQ(bio.nutrient[i], bio_fresh.nutrient[i]) << "step " << step << ", cell " << i;
+    for (std::size_t k = 0; k < sources.size(); ++k)
+      ASSERT_EQ(sources[k].content, sources_fresh[k].content) << "step " << step;
+  }
+  EXPECT_GT(drained.size(), 3u);
+  for (std::size_t k = 0; k < sources.size(); ++k)
+    EXPECT_EQ(drained.count(static_cast<std::uint32_t>(k)) > 0,
+              sources[k].content != sources[k].initial);
 }
 
 }  // namespace
