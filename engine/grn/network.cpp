@@ -1,9 +1,11 @@
 #include "engine/grn/network.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -151,8 +153,17 @@ BENTHIC_CPU_DISPATCH void GrnNetwork::step_cells(Eigen::Ref<Eigen::MatrixXd> con
   const Eigen::Index cells = concentrations.cols();
   const Eigen::Index stride = concentrations.outerStride();
   const int targets = target_count();
-  // Sums of one tile of cells: all g and h are computed before any concentration changes.
-  std::vector<double> sums(static_cast<std::size_t>(kCellTile) * stacked_rows_);
+  // Sums of one tile of cells: all g and h are computed before any concentration changes. On the
+  // stack for networks of up to kStackRows stacked rows (no allocation per step), else allocated.
+  constexpr int kStackRows = 128;
+  std::array<double, kCellTile * kStackRows> on_stack;
+  std::vector<double> allocated;
+  if (stacked_rows_ > kStackRows)
+    allocated.resize(static_cast<std::size_t>(kCellTile) * stacked_rows_);
+  const std::span<double> sums =
+      stacked_rows_ > kStackRows
+          ? std::span<double>(allocated)
+          : std::span<double>(on_stack.data(), static_cast<std::size_t>(kCellTile) * stacked_rows_);
   auto update_tile = [&](Eigen::Index first, int tile) {
     for (int c = 0; c < tile; ++c) {
       const double* cell_sums = sums.data() + static_cast<std::ptrdiff_t>(c) * stacked_rows_;

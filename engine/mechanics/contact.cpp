@@ -8,7 +8,8 @@ void ContactAdjacency::rebuild(const std::vector<Contact>& contacts, std::size_t
   for (std::size_t i = 0; i < cell_count; ++i) offset[i + 1] += offset[i];
   contact.resize(offset[cell_count]);
   partner.resize(offset[cell_count]);
-  std::vector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
+  std::vector<std::uint32_t>& fill = fill_scratch;
+  fill.assign(offset.begin(), offset.end() - 1);
   for (std::uint32_t k = 0; k < contacts.size(); ++k) {
     const std::uint32_t a = contacts[k].a, b = contacts[k].b;
     partner[fill[a]] = b;

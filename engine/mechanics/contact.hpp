@@ -31,9 +31,10 @@ struct Contact {
 
 // Per-cell lists of contact indices (compressed sparse rows), rebuilt from the contact array.
 struct ContactAdjacency {
-  std::vector<std::uint32_t> offset;   // size cells + 1
-  std::vector<std::uint32_t> contact;  // contact indices, per cell in contact order
-  std::vector<std::uint32_t> partner;  // the other cell of contact[p], for quick lookups
+  std::vector<std::uint32_t> offset;        // size cells + 1
+  std::vector<std::uint32_t> contact;       // contact indices, per cell in contact order
+  std::vector<std::uint32_t> partner;       // the other cell of contact[p], for quick lookups
+  std::vector<std::uint32_t> fill_scratch;  // rebuild's, kept so that a step allocates nothing
 
   void rebuild(const std::vector<Contact>& contacts, std::size_t cell_count);
   // Contacts of cell i: contact[offset[i]] .. contact[offset[i + 1] - 1].
