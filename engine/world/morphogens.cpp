@@ -90,6 +90,17 @@ void build_exact_emitters(std::span<const Vec3> positions,
 void build_binned_emitters(double bin_size, std::span<const Vec3> positions,
                            std::span<const MorphogenLevels> emissions, MorphogenEmitters& out,
                            std::vector<std::pair<std::uint64_t, std::uint32_t>>& keys) {
+  if (positions.size() == 1) {
+    // One cell, one cube: the loop below without its keys and sort, the same operations.
+    out.clear();
+    const Vec3 centre = Vec3::Zero() + positions[0];
+    MorphogenLevels total{};
+    for (int m = 0; m < kMorphogens; ++m) total[m] += emissions[0][m];
+    MorphogenLevels mean;
+    for (int m = 0; m < kMorphogens; ++m) mean[m] = total[m] / 1.0;
+    if (emits(mean)) out.push(centre / 1.0, mean);
+    return;
+  }
   keys.clear();
   for (std::size_t i = 0; i < positions.size(); ++i) {
     const Vec3& p = positions[i];
