@@ -4,6 +4,10 @@ namespace benthic {
 
 void ContactAdjacency::rebuild(const std::vector<Contact>& contacts, std::size_t cell_count) {
   offset.assign(cell_count + 1, 0);
+  if (contacts.empty()) {  // every cell alone (a seed): nothing to count or place
+    contact.clear(), partner.clear();
+    return;
+  }
   for (const Contact& c : contacts) ++offset[c.a + 1], ++offset[c.b + 1];
   for (std::size_t i = 0; i < cell_count; ++i) offset[i + 1] += offset[i];
   contact.resize(offset[cell_count]);
