@@ -99,6 +99,10 @@ void save_checkpoint(const std::filesystem::path& directory, const Checkpoint& c
                      int kept) {
   std::filesystem::create_directories(directory);
   write_checkpoint(checkpoint_path(directory, checkpoint.state.generation), checkpoint);
+  keep_newest_checkpoints(directory, kept);
+}
+
+void keep_newest_checkpoints(const std::filesystem::path& directory, int kept) {
   std::vector<CheckpointFile> all = list_checkpoints(directory);
   const std::size_t keep = static_cast<std::size_t>(std::max(kept, 1));
   for (std::size_t i = 0; i + keep < all.size(); ++i) std::filesystem::remove(all[i].path);

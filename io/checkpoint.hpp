@@ -57,6 +57,9 @@ std::vector<CheckpointFile> list_checkpoints(const std::filesystem::path& direct
 // then removes the oldest checkpoints beyond the newest `kept`.
 void save_checkpoint(const std::filesystem::path& directory, const Checkpoint& checkpoint,
                      int kept);
+// Removes all but the newest `kept` checkpoints of a run (at least one stays). A kill between a
+// checkpoint's rename and this pruning leaves one too many; resume prunes again.
+void keep_newest_checkpoints(const std::filesystem::path& directory, int kept);
 
 // The newest checkpoint in `directory` of a generation <= max_generation that reads back whole.
 // Each newer one that is damaged is skipped and named in `warnings` with what is wrong.

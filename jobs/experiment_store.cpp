@@ -197,6 +197,8 @@ Run continue_from(const ExperimentLayout& layout, ResumePoint point, const JobPa
   }
   run_file.truncate(run->generation());
   remove_checkpoints_after(checkpoints, point.checkpoint ? run->generation() : -1);
+  // A kill between a checkpoint's rename and the pruning of the oldest left one too many.
+  keep_newest_checkpoints(checkpoints, job.output.checkpoints_kept);
   update_trajectories(layout.trajectory_directory(spec), run->generation(), job, job_json);
   run_file.replace_job(job_json);
   if (run->finished()) run_file.finish();

@@ -316,6 +316,20 @@ TEST_F(Resume, AFinishedJobWithNothingMoreToDoSaysSoAndSucceeds) {
   EXPECT_EQ(differences(reference_dir(), dir()), "");
 }
 
+TEST_F(Resume, ACheckpointAKillLeftBehindThePruningIsRemovedOnResume) {
+  // A kill between a new checkpoint's rename and the removal of the oldest leaves
+  // checkpoints_kept + 1; at the last generation no later save prunes it: resume must.
+  fs::copy(reference_dir(), dir(), fs::copy_options::recursive);
+  const fs::path checkpoints = dir() / "checkpoints" / "nm0-1";
+  const auto kept = list_checkpoints(checkpoints);
+  ASSERT_EQ(kept.size(), 2u);
+  fs::copy_file(kept.front().path, checkpoints / "gen-00000.ckpt.h5");
+  ASSERT_EQ(list_checkpoints(checkpoints).size(), 3u);
+  const Outcome again = resume();
+  EXPECT_EQ(again.status, 0) << again.output;
+  EXPECT_EQ(differences(reference_dir(), dir()), "");
+}
+
 TEST_F(Resume, OtherParametersThanTheJobOrACheckpointWasMadeWithAreRefusedByName) {
   fs::copy(reference_dir(), dir(), fs::copy_options::recursive);
   const Outcome changed = resume({"--set", "evolution.population=7"});
