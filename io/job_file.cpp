@@ -13,6 +13,7 @@
 #include "io/job_param_walk.hpp"
 #include "io/job_value.hpp"
 #include "io/key_suggest.hpp"
+#include "io/toml_guard.hpp"
 
 namespace benthic {
 namespace {
@@ -145,7 +146,9 @@ std::string trim(std::string_view text) {
 // (a shell removes the quotes of ["survival"] unless the whole argument is quoted).
 toml::value parse_override_value(const std::string& text) {
   try {
-    std::istringstream in("value = " + text);
+    const std::string line = "value = " + text;
+    if (check_toml_text(line)) throw std::runtime_error("refused before parsing");
+    std::istringstream in(line);
     const auto document = toml::parse(in, "--set");
     const auto& table = document.as_table();
     if (table.size() == 1 && table.count("value")) return table.at("value");
@@ -334,6 +337,8 @@ nlohmann::ordered_json& json_section(nlohmann::ordered_json& root, const std::st
 
 ResolvedJob parse_job(std::string_view toml_text, const std::string& source,
                       const std::vector<std::string>& overrides) {
+  if (const auto problem = check_toml_text(toml_text))
+    throw JobFileError(source, {{source, problem->line, "", problem->reason}});
   toml::value document;
   try {
     std::istringstream in{std::string(toml_text)};
@@ -347,8 +352,14 @@ ResolvedJob parse_job(std::string_view toml_text, const std::string& source,
 
 ResolvedJob load_job(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
   const std::string source = path.string();
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error))
+    throw JobFileError(source, {{source, 0, "",
+                                 "is a directory, not a job file (give the path of a .toml "
+                                 "file)"}});
+  errno = 0;
   std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path))
+  if (!in)
     throw JobFileError(source, {{source, 0, "",
                                  std::string("cannot read the job file: ") +
                                      std::strerror(errno ? errno : ENOENT)}});

@@ -1,7 +1,10 @@
 #include "io/job_params.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <set>
+
+#include "io/toml_guard.hpp"
 
 namespace benthic {
 
@@ -19,6 +22,17 @@ std::vector<std::string> JobParams::validate() const {
   for (auto& e : evo.validate()) errors.push_back(std::move(e));
   static const std::set<std::string> known{"survival", "nm0", "nm1", "nm2"};
   std::set<std::string> seen;
+  // The name is stored in every file's attributes (a NUL would cut it) and printed on one line
+  // (a tab is fine).
+  for (const char c : experiment.name)
+    if ((static_cast<unsigned char>(c) < 0x20 && c != '\t') || c == 0x7f) {
+      char code[8];
+      std::snprintf(code, sizeof code, "U+%04X", static_cast<unsigned>(c));
+      errors.push_back("experiment.name holds the control character " + std::string(code) +
+                       ": a name is one line of printable text");
+      break;
+    }
+  if (invalid_utf8_offset(experiment.name)) errors.push_back("experiment.name is not UTF-8 text");
   if (experiment.conditions.empty()) errors.push_back("experiment.conditions must not be empty");
   for (const auto& c : experiment.conditions) {
     if (!known.count(c))
@@ -28,6 +42,23 @@ std::vector<std::string> JobParams::validate() const {
     if (!seen.insert(c).second)
       errors.push_back("experiment.conditions: \"" + c + "\" is listed twice");
   }
+  // Set-up makes every run's files and generation 0 before the first evaluation, in one go.
+  const std::int64_t runs = static_cast<std::int64_t>(experiment.conditions.size()) *
+                            std::max(0, experiment.runs_per_condition);
+  if (runs > kMaxRuns)
+    errors.push_back("experiment: " + std::to_string(runs) +
+                     " runs (conditions x runs_per_condition), at most " +
+                     std::to_string(kMaxRuns) +
+                     " in one experiment: split it into experiments with different "
+                     "experiment.first_seed");
+  else if (runs * evo.evolution.population > kMaxGenomesPerGeneration)
+    errors.push_back("experiment: " + std::to_string(runs) + " runs of " +
+                     std::to_string(evo.evolution.population) + " genomes are " +
+                     std::to_string(runs * evo.evolution.population) +
+                     " genomes per generation, at most " +
+                     std::to_string(kMaxGenomesPerGeneration) +
+                     " in one experiment: split it into experiments with different "
+                     "experiment.first_seed");
   const bool novelty = std::any_of(experiment.conditions.begin(), experiment.conditions.end(),
                                    [](const std::string& c) { return c.rfind("nm", 0) == 0; });
   if (novelty && evo.novelty.k >= evo.evolution.population)

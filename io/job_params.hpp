@@ -93,6 +93,12 @@ struct JobParams {
   std::vector<std::string> validate() const;
 };
 
+// Limits of one experiment, checked by JobParams::validate(): set-up creates every run's file
+// and generation 0 before anything can be stopped (the paper's experiment: 40 runs, 8,000
+// genomes per generation).
+inline constexpr std::int64_t kMaxRuns = 1000;
+inline constexpr std::int64_t kMaxGenomesPerGeneration = 200000;
+
 JobParams job_params(Preset preset);
 
 }  // namespace benthic

@@ -10,6 +10,7 @@
 #include "io/job_param_walk.hpp"
 #include "io/job_reference.hpp"
 #include "io/key_suggest.hpp"
+#include "io/toml_guard.hpp"
 
 namespace benthic {
 namespace {
@@ -304,6 +305,105 @@ TEST(JobFileErrors, MissingFileIsAnError) {
   } catch (const JobFileError& e) {
     ASSERT_EQ(e.issues().size(), 1u);
     EXPECT_THAT(e.issues()[0].reason, HasSubstr("cannot read the job file"));
+  }
+}
+
+std::string repeated(const std::string& piece, int times) {
+  std::string text;
+  for (int i = 0; i < times; ++i) text += piece;
+  return text;
+}
+
+// The TOML parser recurses per level: these used to end in SIGSEGV (arrays, 20,000 deep) or take
+// more than 10 s (inline tables, 5,000 deep). Refused before parsing, naming the line.
+TEST(JobFileErrors, NestingDeeperThanTheLimitIsRefusedBeforeParsingWithItsLine) {
+  const std::string limit = std::to_string(kMaxTomlNesting);
+  const std::vector<std::pair<std::string, int>> deep{
+      {"\n[world]\nseed_position = " + repeated("[", 20000) + repeated("]", 20000) + "\n", 3},
+      {"\n[experiment]\nname = " + repeated("{a=", 5000) + "1" + repeated("}", 5000) + "\n", 3},
+      {"\n[experiment]\n" + repeated("a.", 20000) + "a = 1\n", 3},
+      {"\n[" + repeated("a.", 20000) + "a]\n", 2},
+      // Lines 2 and 3 open levels 2 and 3: level 65 is opened on line 65.
+      {"\nx = [\n" + repeated("[\n", 100) + repeated("]\n", 100) + "]\n", 65},
+      // [[...]] puts its keys 42 deep; 23 more dots reach 65.
+      {"\n[[" + repeated("a.", 40) + "a]]\n" + repeated("b.", 30) + "b = 1\n", 3}};
+  for (const auto& [toml, line] : deep) {
+    const auto issues = issues_of(toml);
+    ASSERT_EQ(issues.size(), 1u);
+    EXPECT_EQ(issues[0].line, line);
+    EXPECT_THAT(issues[0].reason, HasSubstr("nested deeper than " + limit + " levels"));
+  }
+  // The same through --set: read as text, not parsed as TOML.
+  EXPECT_THAT(only_reason("", {"world.seed_position=" + repeated("[", 20000)}),
+              HasSubstr("expected"));
+}
+
+TEST(JobFileErrors, NestingWithinTheLimitReachesTheParserAndTheChecks) {
+  // 60 levels of arrays; strings and comments with brackets that do not count.
+  const std::string toml = "[world]\nseed_position = " + repeated("[", 60) + repeated("]", 60) +
+                           " # [[[[[[\n[experiment]\nname = \"" + repeated("[{", 100) +
+                           "\"\nconditions = ['''" + repeated("[", 100) + "''']\n";
+  const auto issues = issues_of(toml);
+  ASSERT_EQ(issues.size(), 2u);
+  EXPECT_EQ(issues[0].key, "world.seed_position");
+  EXPECT_THAT(issues[1].reason, HasSubstr("unknown condition"));
+  for (const char* job : {"jobs/paper.toml", "jobs/quickstart.toml", "jobs/original-2016.toml"})
+    EXPECT_FALSE(check_toml_text(read_text(source_path(job)))) << job;
+}
+
+TEST(JobFileErrors, BytesThatAreNotUtf8AreReportedByLineAndColumn) {
+  const auto issues = issues_of(
+      "[experiment]\nna\xff"
+      "me = 1\n");
+  ASSERT_EQ(issues.size(), 1u);
+  EXPECT_EQ(issues[0].line, 2);
+  EXPECT_THAT(issues[0].reason, HasSubstr("byte 0xFF at column 3 is not UTF-8"));
+  EXPECT_EQ(invalid_utf8_offset("ok \xc3\xa9 \xe2\x82\xac \xf0\x9f\x98\x80"), std::nullopt);
+  EXPECT_EQ(invalid_utf8_offset("\xc0\xaf"), 0u);        // overlong
+  EXPECT_EQ(invalid_utf8_offset("ab\xed\xa0\x80"), 2u);  // a surrogate
+  EXPECT_EQ(invalid_utf8_offset("\xe2\x82"), 0u);        // truncated
+}
+
+// 99999999999999999999 used to be reported as 9223372036854775808.
+TEST(JobFileErrors, AnIntegerTooLargeFor64BitsIsReportedAsWritten) {
+  const auto issues = issues_of("[evolution]\npopulation = 99_999_999_999_999_999_999\n");
+  ASSERT_EQ(issues.size(), 1u);
+  EXPECT_EQ(issues[0].line, 2);
+  EXPECT_THAT(issues[0].reason, HasSubstr("the integer 99_999_999_999_999_999_999 does not fit"));
+  EXPECT_THAT(only_reason("[world]\nseed = -9223372036854775809\n"), HasSubstr("does not fit"));
+  // The extremes, floats and dates are the parser's.
+  EXPECT_FALSE(
+      check_toml_text("a = 9223372036854775807\nb = -9223372036854775808\n"
+                      "c = 1e400\nd = 1979-05-27T07:32:00Z\ne = 0x7FFFFFFFFFFFFFFFFF\n"));
+}
+
+// A NUL was cut off in the HDF5 attribute, a newline broke `benthic info`'s lines.
+TEST(JobFileErrors, AnExperimentNameWithAControlCharacterIsRefused) {
+  EXPECT_THAT(only_reason("[experiment]\nname = \"a\\u0000b\"\n"),
+              HasSubstr("experiment.name holds the control character U+0000"));
+  EXPECT_THAT(only_reason("[experiment]\nname = \"a\\nb\"\n"), HasSubstr("U+000A"));
+  EXPECT_THAT(only_reason("", {"experiment.name=\"a\\rb\""}), HasSubstr("U+000D"));
+  EXPECT_NO_THROW(parse_job("[experiment]\nname = \"tab\\there \u00e9\"\n", "job.toml"));
+}
+
+// 200,000 runs made set-up run for minutes, not stoppable, leaving a half-made directory.
+TEST(JobFileErrors, MoreRunsOrGenomesThanOneExperimentHoldsAreRefusedAtValidation) {
+  EXPECT_THAT(only_reason("[experiment]\nruns_per_condition = 50000\n"),
+              HasSubstr("200000 runs (conditions x runs_per_condition), at most 1000"));
+  EXPECT_THAT(only_reason("[experiment]\nruns_per_condition = 250\n"
+                          "[evolution]\npopulation = 1000\n"),
+              HasSubstr("1000 runs of 1000 genomes are 1000000 genomes per generation, at most "
+                        "200000"));
+  EXPECT_NO_THROW(parse_job("[experiment]\nruns_per_condition = 250\n", "job.toml"));
+}
+
+TEST(JobFileErrors, ADirectoryGivenAsTheJobFileIsNamedAsOne) {
+  try {
+    load_job(std::filesystem::temp_directory_path());
+    FAIL() << "a directory was accepted";
+  } catch (const JobFileError& e) {
+    ASSERT_EQ(e.issues().size(), 1u);
+    EXPECT_THAT(e.issues()[0].reason, HasSubstr("is a directory, not a job file"));
   }
 }
 
