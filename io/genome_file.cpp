@@ -45,6 +45,8 @@ bool looks_like_hdf5(std::string_view text) {
   return false;
 }
 
+std::string number_text(double x);
+
 // Reads one document of either format; every problem is thrown as "<source>: <problem>".
 class GenomeReader {
  public:
@@ -59,14 +61,33 @@ class GenomeReader {
     if (std::all_of(text.begin(), text.end(), [](char c) { return std::isspace(c & 0xff); }))
       fail("the file is empty: expected a JSON genome");
     json doc;
+    std::optional<std::string> duplicate;  // the first key repeated within one object
+    std::vector<std::vector<std::string>> keys_of_open_objects;
+    const json::parser_callback_t note_duplicates = [&](int, json::parse_event_t event,
+                                                        json& parsed) {
+      if (event == json::parse_event_t::object_start) {
+        keys_of_open_objects.emplace_back();
+      } else if (event == json::parse_event_t::object_end) {
+        if (!keys_of_open_objects.empty()) keys_of_open_objects.pop_back();
+      } else if (event == json::parse_event_t::key && !keys_of_open_objects.empty()) {
+        auto& keys = keys_of_open_objects.back();
+        const std::string& key = parsed.get_ref<const std::string&>();
+        if (!duplicate && std::find(keys.begin(), keys.end(), key) != keys.end()) duplicate = key;
+        keys.push_back(key);
+      }
+      return true;
+    };
     try {
-      doc = json::parse(text);
+      doc = json::parse(text, note_duplicates);
     } catch (const json::exception& e) {  // a parse error, or a number overflow (1e999)
       const std::string what = e.what();  // "[json.exception.parse_error.101] parse error at ..."
       const std::size_t prefix_end = what.find("] ");
       fail("not valid JSON: " +
            (prefix_end == std::string::npos ? what : what.substr(prefix_end + 2)));
     }
+    if (duplicate)
+      fail("the key " + in_quotes(*duplicate) +
+           " appears twice in one object: which one is meant? (no value is silently dropped)");
     if (!doc.is_object())
       fail("expected a JSON object, found " + std::string(doc.type_name()) + " (" + shapes() + ")");
     if (doc.contains("format")) return read_benthic(doc);
@@ -116,7 +137,20 @@ class GenomeReader {
 
   double read_coefficient(const json& value, const std::string& what) const {
     if (!value.is_number()) fail(what + " must be a number, found " + value.dump());
-    return value.get<double>();  // finite: the parser refuses numbers that overflow
+    const double x = value.get<double>();  // finite: the parser refuses numbers that overflow
+    if (!(x >= kMinGenomeCoefficient && x <= kMaxGenomeCoefficient))
+      fail(what + " is " + value.dump() + ", outside [" + number_text(kMinGenomeCoefficient) +
+           ", " + number_text(kMaxGenomeCoefficient) +
+           "] (the widest range evolution.coefficient_min and coefficient_max allow)");
+    return x;
+  }
+
+  void check_regulatory_count(std::size_t count) const {
+    if (count > kMaxRegulatoryProteins)
+      fail(std::to_string(count) + " regulatory proteins, at most " +
+           std::to_string(kMaxRegulatoryProteins) +
+           " (the largest evolution.regulatory_cap; evolution keeps at most regulatory_cap, 50 "
+           "by default)");
   }
 
   // The fixed inputs, from a name -> protein map, in `Input` order, with the bias handled as the
@@ -236,6 +270,7 @@ class GenomeReader {
     g.outputs = assemble_outputs(
         read_named_list(doc, "outputs", names_of(kOutputNames, kOutputs), "output"));
     const json& regulatory = required_array(doc, "regulatory");
+    check_regulatory_count(regulatory.size());
     for (std::size_t i = 0; i < regulatory.size(); ++i) {
       const std::string where = "regulatory[" + std::to_string(i) + "]";
       g.regulatory.push_back(read_tagged_protein(regulatory[i], where));
@@ -316,6 +351,9 @@ class GenomeReader {
         loaded.warnings);
     g.outputs = assemble_outputs(
         read_fixed_map(proteins, "output", names_of(kOutputNames, kOutputs), "output"));
+    if (const auto regul = proteins.find("regul");
+        regul != proteins.end() && (regul->is_object() || regul->is_array()))
+      check_regulatory_count(regul->size());
     g.regulatory = read_regulatory_map(proteins);
     return loaded;
   }

@@ -25,6 +25,13 @@ class GenomeFileError : public std::runtime_error {
 inline constexpr std::string_view kGenomeFormatName = "benthic-genome";
 inline constexpr int kGenomeFormatVersion = 1;
 
+// What a genome file may hold: beta and delta within the widest range evolution can be set to
+// draw them in (evolution.coefficient_min/max), and at most as many regulatory proteins as the
+// largest evolution.regulatory_cap (more only make the GRN step slower, for the whole budget).
+inline constexpr double kMinGenomeCoefficient = 0.0;
+inline constexpr double kMaxGenomeCoefficient = 100.0;
+inline constexpr std::size_t kMaxRegulatoryProteins = 10000;
+
 enum class GenomeFormat { benthic, original_2016 };
 
 struct LoadedGenome {

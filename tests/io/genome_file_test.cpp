@@ -313,6 +313,49 @@ TEST_F(GenomeFileTest, CoefficientsNotNumbers) {
                "delta (\"params\"[1]) must be a number");
 }
 
+// A duplicate key used to win silently (the last one); beta and delta took any finite value
+// (-9.2e18 ran); 10^5 regulatory proteins loaded and ran for the whole wall budget.
+TEST_F(GenomeFileTest, ADuplicateKeyIsRefusedByName) {
+  std::string twice = sample_text("small_paper.json");
+  twice.insert(twice.find("\"beta\""), "\"beta\": 1.5, ");
+  expect_error(twice, paper_grn(), "the key 'beta' appears twice in one object");
+  std::string nested = sample_text("original_2016_regul.json");
+  nested.insert(nested.find("\"coords\""), "\"coords\":[1,2,3],");
+  expect_error(nested, paper_grn(), "the key 'coords' appears twice");
+  // The same key in two different objects is fine.
+  EXPECT_NO_THROW(read_genome(sample_text("small_paper.json"), paper_grn(), "text"));
+}
+
+TEST_F(GenomeFileTest, CoefficientsOutsideTheRangeEvolutionAllowsAreRefusedWithTheRange) {
+  expect_error(project_with("beta", "-9.2e18"), paper_grn(),
+               "\"beta\" is -9.2e+18, outside [0.0, 100.0]");
+  expect_error(project_with("delta", "100.5"), paper_grn(),
+               "\"delta\" is 100.5, outside [0.0, 100.0]");
+  expect_error(original_with("/params/0", "-1"), paper_grn(),
+               "beta (\"params\"[0]) is -1, outside");
+  EXPECT_NO_THROW(read_genome(project_with("beta", "100"), paper_grn(), "text"));
+  EXPECT_NO_THROW(read_genome(project_with("delta", "0"), paper_grn(), "text"));
+}
+
+TEST_F(GenomeFileTest, MoreRegulatoryProteinsThanAnyCapAreRefused) {
+  nlohmann::json doc = nlohmann::json::parse(sample_text("small_paper.json"));
+  const nlohmann::json protein = doc["outputs"][0];
+  nlohmann::json many = nlohmann::json::array();
+  for (std::size_t i = 0; i <= kMaxRegulatoryProteins; ++i) {
+    nlohmann::json p = protein;
+    p.erase("name");
+    many.push_back(p);
+  }
+  doc["regulatory"] = many;
+  expect_error(doc.dump(), paper_grn(), "10001 regulatory proteins, at most 10000");
+  nlohmann::json original = nlohmann::json::parse(sample_text("original_2016_regul.json"));
+  nlohmann::json regul = nlohmann::json::object();
+  for (std::size_t i = 0; i <= kMaxRegulatoryProteins; ++i)
+    regul["r" + std::to_string(i)] = original["proteins"]["output"]["a"];
+  original["proteins"]["regul"] = regul;
+  expect_error(original.dump(), paper_grn(), "10001 regulatory proteins, at most 10000");
+}
+
 TEST_F(GenomeFileTest, AnHdf5FileGivenByMistake) {
   const std::filesystem::path path = dir_ / "run.h5";
   const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
