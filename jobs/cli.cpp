@@ -1,10 +1,15 @@
 #include "jobs/cli.hpp"
 
+#include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 
+#include "io/store_error.hpp"
+#include "jobs/cli_checks.hpp"
 #include "jobs/commands.hpp"
 
 namespace benthic {
@@ -38,7 +43,62 @@ constexpr const char* footer =
     "Run `benthic SUBCOMMAND --help` for a subcommand's options.\n"
     "Exit status: 0 success, 1 the command failed (e.g. an invalid job), 2 a usage error.";
 
+bool mentions_no_space(const std::string& text) {
+  return text.find("No space left on device") != std::string::npos ||
+         text.find("Disk quota exceeded") != std::string::npos ||
+         text.find("errno = 28,") != std::string::npos;
+}
+
+// The experiment directory `file` belongs to: the nearest one above it with a lock file.
+std::optional<std::filesystem::path> experiment_directory_of(const std::filesystem::path& file) {
+  std::error_code error;
+  for (std::filesystem::path dir = file.parent_path(); !dir.empty() && dir != dir.root_path();
+       dir = dir.parent_path())
+    if (std::filesystem::exists(dir / ".benthic.lock", error)) return dir;
+  return std::nullopt;
+}
+
+// One line for a full disk (or quota), naming the file and saying what to do; nullopt for any
+// other failure. Everything is written atomically or through a run file's mirror, so a write
+// that failed loses nothing stored before it.
+std::optional<std::string> out_of_space_message(const std::exception& e) {
+  std::filesystem::path file;
+  if (const auto* store = dynamic_cast<const StoreError*>(&e)) {
+    if (!mentions_no_space(store->problem())) return std::nullopt;
+    file = store->file();
+  } else if (const auto* fs = dynamic_cast<const std::filesystem::filesystem_error*>(&e)) {
+    if (fs->code() != std::errc::no_space_on_device && !mentions_no_space(fs->what()))
+      return std::nullopt;
+    file = fs->path1();
+  } else {
+    return std::nullopt;
+  }
+  std::string line = "No space left on device while writing " + file.string();
+  const std::optional<std::filesystem::path> dir = experiment_directory_of(file);
+  std::error_code error;
+  if (dir && std::filesystem::exists(*dir / "experiment.h5", error))
+    return line + "; nothing stored is lost; free space and run `benthic resume " + dir->string() +
+           "`";
+  if (dir)
+    return line + "; the experiment was not set up yet (" + dir->string() +
+           " holds no experiment.h5); free space and run the job again";
+  return line + "; free space and run the command again";
+}
+
 }  // namespace
+
+CLI::Validator non_negative_number() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double value = std::strtod(text.c_str(), &end);
+        if (text.empty() || end != text.c_str() + text.size() || !(value >= 0) ||
+            value > 1.7976931348623157e308)
+          return "must be a number >= 0, got " + text;
+        return "";
+      },
+      "NUMBER >= 0");
+}
 
 void add_job_arguments(CLI::App& command, JobArguments& arguments) {
   command.add_option("JOB", arguments.path, "the job file (TOML), e.g. jobs/paper.toml")
@@ -61,6 +121,11 @@ int run_commands(const std::vector<std::string>& args, const Console& console) {
                        "print the program's version and exit");
   app.set_help_flag("-h,--help", "print this help and exit");
   app.require_subcommand(0, 1);  // none is reported below with the help, an unknown one by CLI11
+  bool verbose = false;
+  app.add_flag("--verbose", verbose,
+               "when a command fails, print the whole error, the HDF5 library's messages "
+               "included (a full disk is otherwise reported in one line)");
+  app.fallthrough();  // --verbose after the subcommand's arguments too
   for (const AddCommand add : commands) add(app, console);
 
   try {
@@ -75,7 +140,8 @@ int run_commands(const std::vector<std::string>& args, const Console& console) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e, console.out, console.err) == 0 ? 0 : exit_usage;
   } catch (const std::exception& e) {
-    console.err << "benthic: " << e.what() << std::endl;
+    const std::optional<std::string> no_space = out_of_space_message(e);
+    console.err << "benthic: " << (no_space && !verbose ? *no_space : e.what()) << std::endl;
     return exit_failure;
   }
   return 0;

@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <memory>
 
+#include "jobs/cli_checks.hpp"
 #include "jobs/commands.hpp"
 #include "jobs/compare.hpp"
 
@@ -33,8 +34,11 @@ void add_compare_command(CLI::App& app, const Console& console) {
       "  benthic compare results/paper --plot figures/paper   # figures/paper-*.png and .svg");
   command->add_option("INPUTS", o->inputs, "experiment directories (their runs/*.h5) or run files")
       ->required();
-  command->add_option("--generation", o->generation,
-                      "the generation of the tests (default: the last one every run reached)");
+  command
+      ->add_option("--generation", o->generation,
+                   "the generation of the tests (default: the last one every run reached)")
+      ->check(non_negative_number())
+      ->type_name("G");
   command->add_flag("--csv", o->csv, "print CSV instead of Markdown");
   command->add_flag("--force", o->force, "compare even when the runs' world parameters differ");
   command->add_option("--plot", o->plot,

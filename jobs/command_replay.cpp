@@ -24,6 +24,7 @@
 #include "io/job_file.hpp"
 #include "io/run_file.hpp"
 #include "io/trajectory_file.hpp"
+#include "jobs/cli_checks.hpp"
 #include "jobs/commands.hpp"
 #include "jobs/evaluator_factory.hpp"
 
@@ -390,7 +391,7 @@ void add_replay_command(CLI::App& app, const Console& console) {
   command
       ->add_option("--generation", args->generation,
                    "the generation whose individual is replayed (default: the last one stored)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(non_negative_number())
       ->type_name("G");
   command
       ->add_option("--genome", args->genome,
@@ -411,7 +412,7 @@ void add_replay_command(CLI::App& app, const Console& console) {
                    "the times of the pictures, comma-separated (default: four evenly spaced "
                    "frames, up to the last one with cells)")
       ->delimiter(',')
-      ->check(CLI::NonNegativeNumber)
+      ->check(non_negative_number())
       ->type_name("T1,T2,...");
   command
       ->add_option("--colour", args->colour,

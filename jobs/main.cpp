@@ -5,6 +5,7 @@
 #include <exception>
 #include <iostream>
 
+#include "io/h5/error.hpp"
 #include "jobs/cli.hpp"
 #include "jobs/commands.hpp"
 #include "jobs/mpi_evaluator.hpp"
@@ -29,6 +30,7 @@ int run_cli_no_matter_what(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  benthic::h5::silence_error_printing();  // first of all HDF5 calls (io/h5/error.hpp)
   if (!benthic::launched_by_mpi_launcher()) return benthic::run_cli(argc, argv);
 
   benthic::MpiSession mpi(argc, argv);

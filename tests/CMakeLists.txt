@@ -59,6 +59,11 @@ if(BENTHIC_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
+# A full disk for real: `benthic run` on a 2 MiB tmpfs (needs root to mount; 77 is a skip).
+add_test(NAME jobs_disk_full COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/jobs/disk_full_test.sh
+                                     $<TARGET_FILE:benthic> ${PROJECT_SOURCE_DIR})
+set_tests_properties(jobs_disk_full PROPERTIES LABELS "jobs;unit" SKIP_RETURN_CODE 77 TIMEOUT 300)
+
 # MPI tests (label `mpi`): the farm under mpirun. The farm's gtest executable runs with 3 ranks
 # (rank 0 tests, the others serve as workers); tests/jobs/mpi_ranks_test.sh runs `benthic`
 # itself with 1, 2 and 3 ranks. Open MPI needs to be told it may run as root and oversubscribe

@@ -20,6 +20,15 @@ herr_t collect_message(unsigned, const H5E_error2_t* error, void* messages) {
 }  // namespace
 
 void silence_error_printing() {
+  // No clean-up of the library at exit: it would close again a file whose H5Fclose failed (a
+  // full disk), which stays in the library's table of identifiers, and crash (SIGSEGV at exit).
+  // Every file is closed by its owner before that. Effective when called before any other HDF5
+  // call, as main() does; harmless after.
+  static const bool no_exit_handler = [] {
+    H5dont_atexit();
+    return true;
+  }();
+  (void)no_exit_handler;
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
 }
 

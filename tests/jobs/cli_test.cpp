@@ -111,6 +111,25 @@ TEST(Cli, MissingOrUnknownSubcommandOrOptionIsAUsageError) {
   EXPECT_THAT(unknown.err, HasSubstr("--sett"));
 }
 
+// A negative --generation was taken as "the last one"; CLI::NonNegativeNumber printed its
+// bound, DBL_MAX, with 309 digits.
+TEST(Cli, OptionRangeErrorsSayTheRangeInWordsAndTheValueAsGiven) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"compare", "results/x", "--generation", "-5"},
+        {"replay", "x.h5", "--out", "y.h5", "--generation", "1e400"},
+        {"replay", "x.h5", "--out", "y.h5", "--times", "1,-2"}}) {
+    const Outcome o = run(args);
+    EXPECT_EQ(o.status, exit_usage) << args[0];
+    EXPECT_THAT(o.err, HasSubstr("must be a number >= 0, got ")) << args[0];
+    EXPECT_LT(o.err.size(), 200u) << o.err;
+  }
+}
+
+TEST(Cli, VerboseIsAcceptedBeforeOrAfterTheSubcommand) {
+  EXPECT_EQ(run({"--verbose", "validate", shipped("quickstart.toml")}).status, 0);
+  EXPECT_EQ(run({"validate", shipped("quickstart.toml"), "--verbose"}).status, 0);
+}
+
 TEST(Cli, ValidateCountsTheRunsOfEveryShippedJob) {
   for (const auto& [name, runs] : std::vector<std::pair<std::string, std::string>>{
            {"paper.toml", "40 runs: 4 conditions \u00d7 10 runs_per_condition"},
