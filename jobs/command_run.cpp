@@ -35,7 +35,9 @@ void add_run_command(CLI::App& app, const Console& console) {
       "generation), DIR/checkpoints/<run>/ (to continue with `benthic resume DIR`), "
       "DIR/trajectories/<run>/ (replays for ParaView) and DIR/status.json. Inspect them with "
       "`benthic info DIR`; docs/hdf5-schema.md describes every dataset. SIGTERM, SIGUSR1 or "
-      "Ctrl-C stop the job at the next result; the runs are checkpointed after every generation.");
+      "Ctrl-C stop the job within a step of the evaluation running in this process (it is done "
+      "again on resume), or at the next result of the MPI farm; a second one exits at once. The "
+      "runs are checkpointed after every generation.");
   add_job_arguments(*command, args->job);
   command
       ->add_option("--out", args->out, "the output directory (default: results/<experiment.name>)")

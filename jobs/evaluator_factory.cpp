@@ -1,6 +1,9 @@
 #include "jobs/evaluator_factory.hpp"
 
+#include <deque>
 #include <optional>
+
+#include "engine/world/simulate.hpp"
 
 #include "jobs/mpi_evaluator.hpp"
 #include "jobs/mpi_session.hpp"
@@ -15,6 +18,34 @@ std::optional<MPI_Comm> launch_communicator() {
   return MPI_COMM_WORLD;
 }
 
+// The serial evaluator, but an evaluation interrupted by a stop signal (SimulationInterrupted,
+// see evolve_and_store) is dropped: next_result() returns nullopt and the task stays queued,
+// never recorded, so that resume evaluates it again from the checkpoint.
+class InterruptibleSerialEvaluator final : public Evaluator {
+ public:
+  InterruptibleSerialEvaluator(const WorldParams& world, const EvaluationGuards& guards)
+      : world_(world), guards_(guards) {}
+  void submit(EvaluationTask task) override { queue_.push_back(std::move(task)); }
+  std::optional<EvaluationOutcome> next_result() override {
+    if (queue_.empty()) return std::nullopt;
+    const EvaluationTask& task = queue_.front();
+    try {
+      EvaluationOutcome outcome{task.run, task.genome_id,
+                                evaluate_genome(world_, task.genome, task.descriptor, guards_)};
+      queue_.pop_front();
+      return outcome;
+    } catch (const SimulationInterrupted&) {
+      return std::nullopt;
+    }
+  }
+  std::size_t in_flight() const override { return queue_.size(); }
+
+ private:
+  WorldParams world_;
+  EvaluationGuards guards_;
+  std::deque<EvaluationTask> queue_;
+};
+
 }  // namespace
 
 EvaluationGuards guards_of(const JobParams& job) {
@@ -26,7 +57,7 @@ std::unique_ptr<Evaluator> make_evaluator(const JobParams& job,
   const std::optional<MPI_Comm> comm = launch_communicator();
   if (comm && size_of(*comm) > 1)
     return std::make_unique<MpiEvaluator>(*comm, job, std::move(stop_requested));
-  return std::make_unique<SerialEvaluator>(job.world, guards_of(job));
+  return std::make_unique<InterruptibleSerialEvaluator>(job.world, guards_of(job));
 }
 
 int process_count() {

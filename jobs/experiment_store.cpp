@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "engine/world/descriptors.hpp"
+#include "engine/world/simulate.hpp"
 #include "evo/breeding.hpp"
 #include "io/checkpoint.hpp"
 #include "io/genome_file.hpp"
@@ -282,7 +283,7 @@ DirectoryLock::DirectoryLock(const std::filesystem::path& lock_file) {
     ::close(fd_);
     fd_ = -1;
     throw std::runtime_error(lock_file.parent_path().string() +
-                             " is being written by another benthic process (it holds " +
+                             " is in use: another benthic process is writing it (it holds " +
                              lock_file.string() + "); wait for it to end or stop it first");
   }
 }
@@ -306,14 +307,15 @@ ExperimentStore ExperimentStore::create(const std::filesystem::path& directory,
                                         const JobParams& job, const h5::Provenance& provenance,
                                         bool force) {
   ExperimentLayout layout{directory};
+  // The lock first: a directory another process is writing is in use, whatever it holds.
+  std::filesystem::create_directories(directory);
+  DirectoryLock lock(layout.lock_file());
   if (std::filesystem::exists(layout.experiment_file()) && !force)
     throw std::runtime_error(directory.string() +
                              " already holds an experiment (experiment.h5): continue it with "
                              "`benthic resume " +
                              directory.string() +
                              "`, or start it over with --force (deleting its results)");
-  std::filesystem::create_directories(directory);
-  DirectoryLock lock(layout.lock_file());
   for (const char* name : {"experiment.h5", "status.json", "runs", "checkpoints", "trajectories"})
     std::filesystem::remove_all(directory / name);
 
@@ -498,12 +500,29 @@ std::string ExperimentStore::summary() const {
 
 bool evolve_and_store(std::vector<Run> runs, const JobParams& job, ExperimentStore& store,
                       std::ostream& out, std::ostream& err) {
-  install_stop_signals();
+  // A first signal stops at the next step of the evaluation in this process (the serial
+  // evaluator drops it: resume does it again) or at the next result of the farm; a second one
+  // ends the process at once, leaving what a kill leaves, which resume continues.
+  set_exit_message(
+      "benthic: second stop signal: exiting at once; every run is checkpointed: "
+      "continue with `benthic resume " +
+      store.layout().directory.string() + "`");
+  install_stop_signals(SecondSignal::exits_now);
+  set_simulation_interrupt(stop_flag());
+  struct PollNoMore {
+    ~PollNoMore() { set_simulation_interrupt(nullptr); }
+  } poll_no_more;
   auto evaluator = make_evaluator(job, stop_requested, err);
   ConsoleProgress progress(out, runs, job.evo.evolution.generations);
   StoreThenConsole observers(store, progress);
   ExperimentDriver driver(std::move(runs), *evaluator, observers);
-  const bool finished = driver.run(stop_requested);
+  bool finished = false;
+  try {
+    finished = driver.run(stop_requested);
+  } catch (const SimulationInterrupted&) {
+    // In a best genome's trajectory (ExperimentStore::generation_scored): that generation has no
+    // checkpoint yet, so resume scores it again, as after a kill at that instant.
+  }
   store.close(finished);
   return finished;
 }

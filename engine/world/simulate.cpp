@@ -7,6 +7,13 @@
 #include "engine/world/world.hpp"
 
 namespace benthic {
+namespace {
+const volatile std::sig_atomic_t* interrupt_flag = nullptr;
+}  // namespace
+
+void set_simulation_interrupt(const volatile std::sig_atomic_t* flag) {
+  interrupt_flag = flag;
+}
 
 SimulationResult simulate(const WorldParams& params, const Genome& genome, Recorder* recorder,
                           const SimulationBudget& budget) {
@@ -21,6 +28,7 @@ SimulationResult simulate(const WorldParams& params, const Genome& genome, Recor
   const std::size_t cell_limit = static_cast<std::size_t>(params.world.max_cells);
   try {
     for (;;) {
+      if (interrupt_flag && *interrupt_flag) throw SimulationInterrupted{};
       world.step();
       const std::size_t n = world.cell_count();
       max_cells = std::max(max_cells, n);

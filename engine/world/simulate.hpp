@@ -3,6 +3,7 @@
 // seed being a parameter (§8); only `wall_seconds` varies between calls.
 #pragma once
 
+#include <csignal>
 #include <string>
 
 #include "engine/core/param_info.hpp"
@@ -40,6 +41,14 @@ struct SimulationResult {
   bool failed = false;
   std::string failure;
 };
+
+// Thrown by simulate() when the flag given to set_simulation_interrupt() is non-zero at a step:
+// the evaluation has no result. Not a std::exception, so that no `catch (std::exception&)` turns
+// it into a failed evaluation.
+struct SimulationInterrupted {};
+// A flag (a signal handler's) that every simulate() in this process polls before each step;
+// nullptr (the default) polls nothing. Results do not depend on it.
+void set_simulation_interrupt(const volatile std::sig_atomic_t* flag);
 
 SimulationResult simulate(const WorldParams& params, const Genome& genome,
                           Recorder* recorder = nullptr, const SimulationBudget& budget = {});

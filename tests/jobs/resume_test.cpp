@@ -19,6 +19,7 @@
 #include "io/h5/file.hpp"
 #include "io/job_file.hpp"
 #include "io/store_testing.hpp"
+#include "jobs/experiment_store.hpp"
 
 namespace benthic {
 namespace {
@@ -294,6 +295,64 @@ TEST_F(Resume, AJobStoppedBySigtermSaysHowToResumeAndResumesToTheSame) {
   const Outcome resumed = resume();
   ASSERT_EQ(resumed.status, 0) << resumed.output;
   EXPECT_EQ(differences(reference_dir(), dir()), "");
+}
+
+// One evaluation of seconds (dt = 1e-5: a seed living 41.7 time units takes 4.2 M steps, 5 s
+// here). A serial run checked the stop signals only between evaluations, so SIGTERM took effect
+// when the evaluation ended; it now does at the next step, the evaluation being dropped and done
+// again by resume, whose files are those of an uninterrupted job.
+constexpr const char* kLongJob = R"(preset = "paper"
+[experiment]
+name = "long"
+conditions = ["survival"]
+runs_per_condition = 1
+[evolution]
+population = 4
+generations = 1
+[world]
+dt = 1e-5
+[output]
+trajectory_every = 0
+)";
+
+TEST(Stop, SigtermStopsALongEvaluationWithinASecondAndResumeRedoesItToTheSame) {
+  test::TempDirectory here;
+  const fs::path job = here / "long.toml";
+  std::ofstream(job) << kLongJob;
+  const Outcome whole =
+      run({"run", job.string(), "--out", (here / "whole").string()}, here / "whole.log");
+  ASSERT_EQ(whole.status, 0) << whole.output;
+
+  const fs::path dir = here / "stopped";
+  const pid_t pid = spawn({"run", job.string(), "--out", dir.string()}, here / "run.log");
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(dir / "status.json") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  // Inside the second evaluation (0.6 s to 4.7 s after set-up here).
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  const auto signalled = std::chrono::steady_clock::now();
+  kill(pid, SIGTERM);
+  const Outcome stopped = finish(pid, here / "run.log");
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - signalled).count();
+  RecordProperty("seconds_to_stop", std::to_string(seconds));
+  EXPECT_LT(seconds, 1.0) << "SIGTERM took effect after " << seconds << " s";
+  EXPECT_EQ(stopped.status, 1) << stopped.output;
+  EXPECT_THAT(stopped.output, AllOf(HasSubstr("stopped by signal 15"),
+                                    HasSubstr("benthic resume " + dir.string())));
+  const Outcome resumed = run({"resume", dir.string()}, here / "resume.log");
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  EXPECT_EQ(differences(here / "whole", dir), "");
+}
+
+// A second `run` into a directory a running job holds was told to use `benthic resume`.
+TEST_F(Resume, RunIntoADirectoryAnotherProcessIsWritingSaysItIsInUse) {
+  fs::copy(reference_dir(), dir(), fs::copy_options::recursive);
+  const DirectoryLock held(dir() / ".benthic.lock");
+  const pid_t pid = spawn({"run", job().string(), "--out", dir().string()}, log("run"));
+  const Outcome refused = finish(pid, log("run"));
+  EXPECT_EQ(refused.status, 1);
+  EXPECT_THAT(refused.output, AllOf(HasSubstr("in use"), Not(HasSubstr("benthic resume"))));
 }
 
 TEST_F(Resume, ExtendingAFinishedJobEqualsRunningItLongerFromTheStart) {
