@@ -2,11 +2,15 @@
 #   make run    install, build, and run the default small experiment (jobs/quickstart.toml)
 #   make test   install (with the test tools: SLURM, ParaView), build, and run the whole default
 #               suite: every test but those labelled `slow` (make test-all runs those too)
+#   make test-asan  the debug build (AddressSanitizer + UndefinedBehaviorSanitizer): the unit tests
+#               and the fuzz targets' short runs (labels unit and fuzz)
+#   make fuzz   the long fuzz run: every fuzz target for FUZZ_RUNS executions (1,000,000), with
+#               libFuzzer when clang-14 is installed (docs/bad-input.md)
 JOBS ?= $(shell nproc)
 BUILD := build/release
 BENTHIC := $(BUILD)/jobs/benthic
 
-.PHONY: deps test-deps test-quick build run test test-mpi test-all bench format clean
+.PHONY: deps test-deps test-quick build run test test-mpi test-all test-asan fuzz bench format clean
 
 deps:
 	@./tools/install-deps.sh
@@ -32,6 +36,16 @@ test-mpi: build
 
 test-all: test-deps build
 	@ctest --preset release -j $(JOBS)
+
+test-asan: deps
+	@cmake --preset debug >/dev/null
+	@cmake --build --preset debug -j $(JOBS)
+	@ctest --preset debug -j $(JOBS) -L 'unit|fuzz' -LE 'slow|mpi|slurm|paraview'
+
+FUZZ_RUNS ?= 1000000
+fuzz: deps
+	@./tools/install-deps.sh --fuzz
+	@./tools/fuzz.sh $(FUZZ_RUNS)
 
 bench: build
 	@./tools/run-benchmarks.sh $(BUILD)

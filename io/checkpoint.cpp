@@ -9,6 +9,7 @@
 #include "io/h5/attribute.hpp"
 #include "io/h5/checksum.hpp"
 #include "io/h5/file.hpp"
+#include "io/h5/isolation.hpp"
 #include "io/h5/population_table.hpp"
 #include "io/run_identity.hpp"
 
@@ -54,7 +55,7 @@ void write_checkpoint(const std::filesystem::path& path, const Checkpoint& check
   h5::commit_file(temporary, path, h5::Durability::disk);
 }
 
-Checkpoint read_checkpoint(const std::filesystem::path& path) {
+static Checkpoint read_checkpoint_here(const std::filesystem::path& path) {
   const h5::File file = h5::open_schema(path, kCheckpointSchema, kCheckpointFormatVersion);
   const auto stored = read_attribute<std::uint64_t>(file, "checksum");
   const std::uint64_t actual = h5::content_checksum(file, is_checksum);
@@ -76,6 +77,13 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
   checkpoint.state.population = population.read(0, population.rows());
   checkpoint.state.archive = h5::ArchiveTable::open(file).read();
   return checkpoint;
+}
+
+// The file read once in a child process first (io/h5/isolation.hpp): a file that crashes the
+// HDF5 library is a StoreError here.
+Checkpoint read_checkpoint(const std::filesystem::path& path) {
+  h5::survive_reading(path, [&] { read_checkpoint_here(path); });
+  return read_checkpoint_here(path);
 }
 
 std::vector<CheckpointFile> list_checkpoints(const std::filesystem::path& directory) {

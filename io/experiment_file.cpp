@@ -3,6 +3,7 @@
 #include "io/h5/atomic_file.hpp"
 #include "io/h5/attribute.hpp"
 #include "io/h5/file.hpp"
+#include "io/h5/isolation.hpp"
 
 namespace benthic {
 namespace {
@@ -47,7 +48,7 @@ void write_experiment_file(const std::filesystem::path& path, const ExperimentRe
   h5::commit_file(temporary, path, h5::Durability::disk);
 }
 
-ExperimentRecord read_experiment_file(const std::filesystem::path& path) {
+static ExperimentRecord read_experiment_file_here(const std::filesystem::path& path) {
   const h5::File file = h5::open_schema(path, kExperimentSchema, kExperimentSchemaVersion);
   ExperimentRecord record;
   record.name = read_attribute<std::string>(file, "experiment");
@@ -71,6 +72,13 @@ ExperimentRecord read_experiment_file(const std::filesystem::path& path) {
     record.runs.push_back({{index[i], condition[i], seed[i]}, name[i], *run_status, done[i]});
   }
   return record;
+}
+
+// The file read once in a child process first (io/h5/isolation.hpp): a file that crashes the
+// HDF5 library is a StoreError here.
+ExperimentRecord read_experiment_file(const std::filesystem::path& path) {
+  h5::survive_reading(path, [&] { read_experiment_file_here(path); });
+  return read_experiment_file_here(path);
 }
 
 }  // namespace benthic

@@ -6,6 +6,7 @@
 #include "io/h5/atomic_file.hpp"
 #include "io/h5/attribute.hpp"
 #include "io/h5/checksum.hpp"
+#include "io/h5/isolation.hpp"
 #include "io/h5/population_table.hpp"
 #include "io/run_identity.hpp"
 
@@ -97,6 +98,19 @@ RunFile RunFile::create(const std::filesystem::path& path, const RunFileHeader& 
 }
 
 RunFile RunFile::open(const std::filesystem::path& path, h5::Access access) {
+  // A file given to a reader is read whole in a child process first (io/h5/isolation.hpp): the
+  // header, the archive and every object's content.
+  if (access == h5::Access::read_only)
+    h5::survive_reading(path, [&] {
+      const RunFile run = open_here(path, access);
+      run.header();
+      run.archive();
+      h5::content_checksum(run.file_);
+    });
+  return open_here(path, access);
+}
+
+RunFile RunFile::open_here(const std::filesystem::path& path, h5::Access access) {
   RunFile run(h5::open_schema(path, kRunSchema, kRunSchemaVersion, access));
   // A run file whose attribute claims more generations than its tables hold is damaged.
   const int done = run.generations_done();

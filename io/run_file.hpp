@@ -81,6 +81,7 @@ class RunFile {
 
  private:
   explicit RunFile(h5::File file) : file_(std::move(file)) {}
+  static RunFile open_here(const std::filesystem::path& path, h5::Access access);
   std::vector<StatisticsRow> statistics(std::size_t count) const;
 
   h5::File file_;

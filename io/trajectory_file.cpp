@@ -6,6 +6,7 @@
 #include "io/h5/atomic_file.hpp"
 #include "io/h5/attribute.hpp"
 #include "io/h5/file.hpp"
+#include "io/h5/isolation.hpp"
 
 namespace benthic {
 namespace {
@@ -159,7 +160,7 @@ std::string trajectory_xdmf(const std::string& h5_name, const std::vector<std::i
   return out.str();
 }
 
-Trajectory read_trajectory(const std::filesystem::path& path) {
+static Trajectory read_trajectory_here(const std::filesystem::path& path) {
   const h5::File file = h5::open_schema(path, kTrajectorySchema, kTrajectorySchemaVersion);
   Trajectory t;
   t.info.program_version = read_attribute<std::string>(file, "program_version");
@@ -191,6 +192,13 @@ Trajectory read_trajectory(const std::filesystem::path& path) {
     t.frames.push_back(std::move(frame));
   }
   return t;
+}
+
+// The file read once in a child process first (io/h5/isolation.hpp): a file that crashes the
+// HDF5 library is a StoreError here.
+Trajectory read_trajectory(const std::filesystem::path& path) {
+  h5::survive_reading(path, [&] { read_trajectory_here(path); });
+  return read_trajectory_here(path);
 }
 
 void replace_trajectory_job(const std::filesystem::path& path, const std::string& job_json) {

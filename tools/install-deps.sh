@@ -4,6 +4,7 @@
 #   tools/install-deps.sh               what building and running benthic needs
 #   tools/install-deps.sh --test-tools  also what the test suite drives for real: a single-node
 #                                       SLURM (label `slurm`) and ParaView under Xvfb (`paraview`)
+#   tools/install-deps.sh --fuzz        also clang with libFuzzer (`make fuzz`, docs/bad-input.md)
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
@@ -18,8 +19,9 @@ packages=(
 )
 case "${1:-}" in
   --test-tools) packages+=(slurmctld slurmd slurm-client munge paraview python3-paraview xvfb xauth) ;;
+  --fuzz) packages+=(clang-14 libclang-rt-14-dev) ;;
   "") ;;
-  *) echo "install-deps: unknown option '$1' (known: --test-tools)" >&2; exit 2 ;;
+  *) echo "install-deps: unknown option '$1' (known: --test-tools, --fuzz)" >&2; exit 2 ;;
 esac
 missing=()
 for p in "${packages[@]}"; do

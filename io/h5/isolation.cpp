@@ -1,0 +1,84 @@
+#include "io/h5/isolation.hpp"
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <string>
+
+#include "io/store_error.hpp"
+
+namespace benthic::h5 {
+
+void survive_reading(const std::filesystem::path& file, const std::function<void()>& read,
+                     double seconds) {
+  int ends[2];
+  if (::pipe(ends) != 0) {
+    read();  // no pipe, no child: read here as before
+    return;
+  }
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(ends[0]);
+    ::close(ends[1]);
+    read();
+    return;
+  }
+  if (pid == 0) {
+    ::close(ends[0]);
+    // A crash ends the child as the signal does, whatever handlers the parent has.
+    for (const int signal : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::signal(signal, SIG_DFL);
+    char outcome = 'r';
+    try {
+      read();
+    } catch (...) {
+      outcome = 't';
+    }
+    const ssize_t written = ::write(ends[1], &outcome, 1);
+    (void)written;
+    ::_exit(0);
+  }
+  ::close(ends[1]);
+  // The child's one byte says it finished; end of file without it, that it died.
+  char outcome = 0;
+  bool finished = false, timed_out = false;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  for (;;) {
+    const double left =
+        std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+    if (left <= 0) {
+      timed_out = true;
+      break;
+    }
+    pollfd wait{ends[0], POLLIN, 0};
+    const int ready = ::poll(&wait, 1, static_cast<int>(left * 1000) + 1);
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready <= 0) continue;
+    const ssize_t n = ::read(ends[0], &outcome, 1);
+    if (n < 0 && errno == EINTR) continue;
+    finished = n == 1;
+    break;
+  }
+  ::close(ends[0]);
+  if (timed_out) ::kill(pid, SIGKILL);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (finished) return;
+  if (timed_out)
+    throw StoreError(file, "",
+                     "damaged HDF5 file: the HDF5 library did not finish reading it in " +
+                         std::to_string(static_cast<int>(seconds)) + " s");
+  const std::string how = WIFSIGNALED(status)
+                              ? std::string(strsignal(WTERMSIG(status)))
+                              : "exit status " + std::to_string(WEXITSTATUS(status));
+  throw StoreError(file, "",
+                   "damaged HDF5 file: reading it crashed the HDF5 library (" + how +
+                       ", in a child process that only read it)");
+}
+
+}  // namespace benthic::h5

@@ -1,0 +1,22 @@
+// Reading a damaged HDF5 file can crash the HDF5 library itself: fuzzing (tests/fuzz) found
+// files on which Debian 12's libhdf5 1.10.8 writes out of bounds while iterating dense link
+// storage or reading a variable-length string from the global heap (SIGSEGV, or heap damage
+// that aborts later). Nothing benthic checks first can rule that out, so a reader that takes a
+// file from the user reads it once in a child process: if the child dies, the file is refused
+// with a StoreError, and the process itself never runs the library on it.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+
+namespace benthic::h5 {
+
+// Runs `read` in a forked child process. Returns when the child finished `read` (whether it
+// returned or threw: the caller's own read then gives the same result or the same error);
+// throws StoreError(file, "", "damaged HDF5 file: reading it crashed the HDF5 library (...)")
+// when the child died, or did not finish within `seconds`. The child writes nothing and leaves
+// with _exit.
+void survive_reading(const std::filesystem::path& file, const std::function<void()>& read,
+                     double seconds = 600);
+
+}  // namespace benthic::h5

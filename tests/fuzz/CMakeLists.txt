@@ -1,0 +1,60 @@
+# Fuzz targets (docs/bad-input.md, "Fuzzing"): the job-file reader, the genome readers and the
+# HDF5 readers must never crash whatever the bytes. Each target is built with the plain mutation
+# loop of mutation_driver.cpp (any compiler), or with libFuzzer under -DBENTHIC_FUZZ=ON (clang:
+# `cmake --preset fuzz`). Seeds: the shipped job and genome files; for the HDF5 readers, the
+# files of a tiny experiment that the fixture fuzz_corpus makes with the built benthic.
+# Label `fuzz`: a short bounded run of each (about 10 s), in the default suite.
+set(fuzz_text_targets job_file genome)
+set(fuzz_hdf5_targets run_file checkpoint experiment_file trajectory)
+set(fuzz_seeds ${CMAKE_CURRENT_BINARY_DIR}/seeds)
+
+file(GLOB job_seeds ${PROJECT_SOURCE_DIR}/jobs/*.toml ${PROJECT_SOURCE_DIR}/tests/data/jobs/*.toml)
+file(GLOB genome_seeds ${PROJECT_SOURCE_DIR}/tests/data/genomes/*.json)
+file(COPY ${job_seeds} DESTINATION ${fuzz_seeds}/job_file)
+file(COPY ${genome_seeds} DESTINATION ${fuzz_seeds}/genome)
+
+# The short run of each in ctest, in seconds.
+set(fuzz_seconds_job_file 8)
+set(fuzz_seconds_genome 8)
+set(fuzz_seconds_run_file 12)
+set(fuzz_seconds_checkpoint 10)
+set(fuzz_seconds_experiment_file 8)
+set(fuzz_seconds_trajectory 10)
+
+if(BENTHIC_BUILD_TESTS OR BENTHIC_FUZZ)
+  add_test(NAME fuzz_corpus COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/make_corpus.sh
+                                    $<TARGET_FILE:benthic> ${fuzz_seeds}/hdf5)
+  set_tests_properties(fuzz_corpus PROPERTIES LABELS "fuzz" FIXTURES_SETUP fuzz_corpus TIMEOUT 300)
+endif()
+
+foreach(target ${fuzz_text_targets} ${fuzz_hdf5_targets})
+  if(target IN_LIST fuzz_hdf5_targets)
+    set(source fuzz_hdf5.cpp)
+    set(seed_dir ${fuzz_seeds}/hdf5/${target})
+  else()
+    set(source fuzz_${target}.cpp)
+    set(seed_dir ${fuzz_seeds}/${target})
+  endif()
+  if(BENTHIC_FUZZ)
+    add_executable(fuzz_${target} ${source})
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    # libFuzzer writes what it finds into its first corpus directory: a scratch one, not the seeds.
+    set(work_corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus/${target})
+    file(MAKE_DIRECTORY ${work_corpus})
+    set(short_run fuzz_${target} -max_total_time=${fuzz_seconds_${target}} -seed=1
+                  -rss_limit_mb=4096 -timeout=10 ${work_corpus} ${seed_dir})
+  else()
+    add_executable(fuzz_${target} ${source} mutation_driver.cpp)
+    set(short_run fuzz_${target} --seconds ${fuzz_seconds_${target}} --seed 1 ${seed_dir})
+  endif()
+  target_link_libraries(fuzz_${target} PRIVATE io)
+  target_include_directories(fuzz_${target} PRIVATE ${PROJECT_SOURCE_DIR})
+  if(target IN_LIST fuzz_hdf5_targets)
+    target_compile_definitions(fuzz_${target} PRIVATE BENTHIC_FUZZ_READER="${target}")
+  endif()
+  add_test(NAME fuzz_${target} COMMAND ${short_run} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(fuzz_${target} PROPERTIES LABELS "fuzz" TIMEOUT 120)
+  if(target IN_LIST fuzz_hdf5_targets)
+    set_tests_properties(fuzz_${target} PROPERTIES FIXTURES_REQUIRED fuzz_corpus)
+  endif()
+endforeach()

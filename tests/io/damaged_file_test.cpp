@@ -1,0 +1,47 @@
+// Files that crash the HDF5 library itself (Debian 12's libhdf5 1.10.8), found by the fuzz
+// targets (tests/fuzz): here an experiment file whose variable-length string makes H5HG_read
+// copy out of bounds (others, e.g. a checkpoint whose dense link storage made H5Literate free a
+// wild pointer, crash only after other reads). Read directly it ends the process with SIGSEGV; the
+// readers read them in a child process first (io/h5/isolation.hpp) and refuse them with a
+// StoreError.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "io/experiment_file.hpp"
+#include "io/h5/isolation.hpp"
+#include "io/store_testing.hpp"
+
+namespace benthic {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::filesystem::path kDamaged =
+    std::filesystem::path(BENTHIC_SOURCE_DIR) / "tests" / "data" / "damaged";
+
+TEST(DamagedFiles, AnExperimentFileThatCrashesTheHdf5LibraryIsAStoreError) {
+  const std::string error =
+      test::store_error_of([] { read_experiment_file(kDamaged / "experiment-crashes-hdf5.h5"); });
+  EXPECT_THAT(error, HasSubstr("damaged HDF5 file: reading it crashed the HDF5 library"));
+}
+
+TEST(DamagedFiles, AReadThatOnlyThrowsIsLeftToTheCaller) {
+  int calls = 0;
+  EXPECT_NO_THROW(h5::survive_reading("x.h5", [&] {
+    ++calls;  // in the child: the parent's count stays 0
+    throw StoreError("x.h5", "", "bad");
+  }));
+  EXPECT_EQ(calls, 0);
+  EXPECT_THAT(test::store_error_of([] { h5::survive_reading("x.h5", [] { std::abort(); }); }),
+              HasSubstr("x.h5: damaged HDF5 file: reading it crashed the HDF5 library (Aborted"));
+  EXPECT_THAT(test::store_error_of([] {
+                h5::survive_reading(
+                    "x.h5", [] { ::pause(); }, 0.2);
+              }),
+              HasSubstr("did not finish reading it in 0 s"));
+}
+
+}  // namespace
+}  // namespace benthic

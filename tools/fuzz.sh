@@ -1,0 +1,45 @@
+#!/bin/sh
+# The long fuzz run (`make fuzz`, docs/bad-input.md): every fuzz target of tests/fuzz for RUNS
+# executions (default 1,000,000), from the seeds the default suite uses. With clang-14 the targets
+# are built with libFuzzer, ASan and UBSan (`cmake --preset fuzz`, build/fuzz); without it, or with
+# FUZZ_PLAIN=1, the plain mutation loop of the release build. The executions of each target and
+# what it found are appended to BUILD/fuzz-summary.txt; a crash leaves its input in
+# BUILD/tests/fuzz (crash-*, hang-*, or libFuzzer's crash-<sha1>), and the run stops there.
+#   tools/fuzz.sh [RUNS] [TARGET...]      targets: job_file genome run_file checkpoint
+#                                                   experiment_file trajectory
+set -eu
+runs=${1:-1000000}
+[ $# -gt 0 ] && shift
+targets=${*:-job_file genome run_file checkpoint experiment_file trajectory}
+if [ "${FUZZ_PLAIN:-0}" != 1 ] && command -v clang++-14 >/dev/null; then
+  preset=fuzz
+else
+  preset=release
+fi
+build=build/$preset
+cmake --preset $preset >/dev/null
+fuzz_targets=""
+for t in $targets; do fuzz_targets="$fuzz_targets fuzz_$t"; done
+cmake --build --preset $preset -j "${JOBS:-$(nproc)}" --target benthic $fuzz_targets
+dir=$build/tests/fuzz
+tests/fuzz/make_corpus.sh "$build/jobs/benthic" "$dir/seeds/hdf5"
+summary=$build/fuzz-summary.txt
+echo "== $(date -u '+%Y-%m-%d %H:%M UTC') $(git rev-parse --short HEAD 2>/dev/null) $preset, $runs runs each" >>"$summary"
+for t in $targets; do
+  case $t in
+    job_file | genome) seeds=$dir/seeds/$t ;;
+    *) seeds=$dir/seeds/hdf5/$t ;;
+  esac
+  log=$dir/fuzz_$t.log
+  if [ $preset = fuzz ]; then
+    mkdir -p "$dir/corpus/$t"
+    (cd "$dir" && ./fuzz_$t -runs="$runs" -seed=1 -rss_limit_mb=4096 -timeout=60 -print_final_stats=1 \
+      "corpus/$t" "$seeds") >"$log" 2>&1 || { tail -40 "$log"; echo "fuzz_$t: FOUND A CRASH (see $log)" | tee -a "$summary"; exit 1; }
+    line=$(grep -E '^Done [0-9]+ runs' "$log" | tail -1)
+    echo "fuzz_$t: $line" | tee -a "$summary"
+  else
+    (cd "$dir" && ./fuzz_$t --runs "$runs" --seed 1 "$seeds") >"$log" 2>&1 ||
+      { tail -20 "$log"; echo "fuzz_$t: FOUND A CRASH (see $log)" | tee -a "$summary"; exit 1; }
+    tail -1 "$log" | tee -a "$summary"
+  fi
+done
