@@ -1,6 +1,7 @@
 #include "io/run_file.hpp"
 
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "io/h5/archive_table.hpp"
 #include "io/h5/atomic_file.hpp"
@@ -97,6 +98,38 @@ RunFile RunFile::create(const std::filesystem::path& path, const RunFileHeader& 
   return RunFile(std::move(file));
 }
 
+namespace {
+
+std::string describe_run(const RunSpec& spec) {
+  return spec.name() + " (run " + std::to_string(spec.index) + ", condition " + spec.condition +
+         ", seed " + std::to_string(spec.seed) + ")";
+}
+
+// The job as JSON without evolution.generations; null when it is not JSON.
+nlohmann::json job_but_generations(const std::string& job_json) {
+  nlohmann::json job = nlohmann::json::parse(job_json, nullptr, false);
+  if (job.is_discarded()) return nullptr;
+  if (job.is_object() && job.contains("evolution") && job["evolution"].is_object())
+    job["evolution"].erase("generations");
+  return job;
+}
+
+}  // namespace
+
+std::string run_identity_mismatch(const RunFileHeader& header, const RunSpec& expected,
+                                  const std::string& experiment, const std::string& job_json) {
+  const RunSpec& found = header.spec;
+  if (found.index != expected.index || found.condition != expected.condition ||
+      found.seed != expected.seed || header.experiment != experiment)
+    return "belongs to run " + describe_run(found) + " of experiment '" + header.experiment +
+           "', not to " + describe_run(expected) + " of experiment '" + experiment +
+           "' as experiment.h5 lists it";
+  const nlohmann::json stored = job_but_generations(header.job_json);
+  if (stored.is_null() || stored != job_but_generations(job_json))
+    return "was made with another job than experiment.h5's (beyond evolution.generations)";
+  return "";
+}
+
 RunFile RunFile::open(const std::filesystem::path& path, h5::Access access) {
   // A file given to a reader is read whole in a child process first (io/h5/isolation.hpp): the
   // header, the archive and every object's content.
@@ -115,7 +148,12 @@ RunFile RunFile::open_here(const std::filesystem::path& path, h5::Access access)
   // A run file whose attribute claims more generations than its tables hold is damaged.
   const int done = run.generations_done();
   if (done < 0) throw StoreError(path, "", "damaged: generations_done is negative");
-  run.statistics(static_cast<std::size_t>(done));
+  const std::vector<StatisticsRow> rows = run.statistics(static_cast<std::size_t>(done));
+  // Every table holds the rows its statistics count: a missing dataset is found here, by every
+  // reader, before anything is changed (only replay used to notice).
+  const StatisticsRow* last = rows.empty() ? nullptr : &rows.back();
+  h5::PopulationTable::open(run.file_).check_columns(last ? last->first_row + last->rows : 0);
+  h5::ArchiveTable::open(run.file_).check_columns(last ? last->stats.archive_size : 0);
   return run;
 }
 

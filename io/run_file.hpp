@@ -36,6 +36,13 @@ struct RunFileHeader {
   h5::Provenance provenance;
 };
 
+// What makes the run file whose header is `header` another run than `expected` of the
+// experiment named `experiment` made with `job_json`, as experiment.h5 lists them: "belongs to
+// run survival-1 (condition survival, seed 1) of experiment 'x', not to nm0-1 (...)"; "" when it
+// is that run. The jobs are compared but for evolution.generations, which resume may raise.
+std::string run_identity_mismatch(const RunFileHeader& header, const RunSpec& expected,
+                                  const std::string& experiment, const std::string& job_json);
+
 // One row of a run's statistics table.
 struct StatisticsRow {
   GenerationStats stats;

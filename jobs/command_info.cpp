@@ -103,6 +103,15 @@ Json experiment_json(const std::filesystem::path& directory) {
     // that is whole.
     const MirroredRunFile copies(directory / entry.file);
     try {
+      // The run file must be the run experiment.h5 lists (a copied-over file is not).
+      const std::string mismatch = run_identity_mismatch(
+          RunFile::open(copies.readable_copy(), h5::Access::read_only).header(), entry.spec,
+          record.name, record.job_json);
+      if (!mismatch.empty())
+        throw StoreError(directory / entry.file, "",
+                         mismatch +
+                             "; put the run's own file back, or delete it and `benthic "
+                             "resume` does the run again");
       const Json stored = run_json(copies.readable_copy());
       run["generations_done"] = stored["generations_done"];
       run["best"] = stored["best"];

@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
 #include "evo/generation_stats.hpp"
+#include "io/experiment_file.hpp"
 #include "io/run_file.hpp"
+#include "io/store_error.hpp"
 #include "jobs/statistics.hpp"
 
 namespace benthic {
@@ -76,9 +79,32 @@ std::vector<RunCurve> load_run_curves(const std::vector<std::filesystem::path>& 
   std::vector<RunCurve> curves;
   for (const auto& input : inputs) {
     std::vector<std::pair<std::size_t, RunCurve>> of_input;  // by run index: the job's order
+    // In an experiment directory, each run file must be the run experiment.h5 lists there, and
+    // every run it lists must have its file.
+    std::optional<ExperimentRecord> record;
+    if (std::filesystem::is_directory(input) && std::filesystem::exists(input / "experiment.h5")) {
+      record = read_experiment_file(input / "experiment.h5");
+      for (const RunEntry& entry : record->runs)
+        if (!std::filesystem::exists(input / entry.file))
+          throw StoreError(input / entry.file, "",
+                           "missing: experiment.h5 lists it for run " + entry.spec.name());
+    }
     for (const auto& file : run_files_of(input)) {
       RunFile run = RunFile::open(file, h5::Access::read_only);
       const RunFileHeader header = run.header();
+      if (record) {
+        const std::string name = "runs/" + file.filename().string();
+        const auto entry = std::find_if(record->runs.begin(), record->runs.end(),
+                                        [&](const RunEntry& e) { return e.file == name; });
+        if (entry == record->runs.end())
+          throw StoreError(file, "",
+                           "is not a run of the experiment (experiment.h5 lists no " + name +
+                               "); move it out of " + input.string());
+        const std::string mismatch =
+            run_identity_mismatch(header, entry->spec, record->name, record->job_json);
+        if (!mismatch.empty())
+          throw StoreError(file, "", mismatch + "; put the run's own file back");
+      }
       RunCurve c;
       c.file = file;
       c.condition = header.spec.condition;

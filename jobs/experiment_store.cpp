@@ -126,6 +126,21 @@ ResumePoint find_resume_point(const ExperimentLayout& layout, const RunSpec& spe
                               const JobParams& job, std::vector<std::string>& notes) {
   ResumePoint point{spec, std::nullopt, 0, false};
   const MirroredRunFile run_file(layout.run_file(spec));
+  // Another run's file copied over this one is refused before anything is changed, recover()
+  // included (starting the run over would destroy what may be the only copy of another run).
+  std::string mismatch;
+  try {
+    mismatch = run_identity_mismatch(
+        RunFile::open(run_file.readable_copy(), h5::Access::read_only).header(), spec,
+        job.experiment.name, job_to_json(job));
+  } catch (const StoreError&) {
+    // Damaged: recover() below repairs it from its mirror, or the run starts over.
+  }
+  if (!mismatch.empty())
+    throw StoreError(run_file.path(), "",
+                     mismatch +
+                         "; put the run's own file back, or delete it (and its mirror) "
+                         "and `benthic resume` does the run again");
   int done = 0;
   try {
     const std::string repaired = run_file.recover();

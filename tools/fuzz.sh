@@ -21,7 +21,7 @@ cmake --preset $preset >/dev/null
 fuzz_targets=""
 for t in $targets; do fuzz_targets="$fuzz_targets fuzz_$t"; done
 cmake --build --preset $preset -j "${JOBS:-$(nproc)}" --target benthic $fuzz_targets
-dir=$build/tests/fuzz
+dir=$PWD/$build/tests/fuzz
 tests/fuzz/make_corpus.sh "$build/jobs/benthic" "$dir/seeds/hdf5"
 summary=$build/fuzz-summary.txt
 echo "== $(date -u '+%Y-%m-%d %H:%M UTC') $(git rev-parse --short HEAD 2>/dev/null) $preset, $runs runs each" >>"$summary"
@@ -34,12 +34,12 @@ for t in $targets; do
   if [ $preset = fuzz ]; then
     mkdir -p "$dir/corpus/$t"
     (cd "$dir" && ./fuzz_$t -runs="$runs" -seed=1 -rss_limit_mb=4096 -timeout=60 -print_final_stats=1 \
-      "corpus/$t" "$seeds") >"$log" 2>&1 || { tail -40 "$log"; echo "fuzz_$t: FOUND A CRASH (see $log)" | tee -a "$summary"; exit 1; }
+      "corpus/$t" "$seeds") >"$log" 2>&1 || { tail -40 "$log"; echo "fuzz_$t: FAILED: a crash, a hang or an error (see $log)" | tee -a "$summary"; exit 1; }
     line=$(grep -E '^Done [0-9]+ runs' "$log" | tail -1)
     echo "fuzz_$t: $line" | tee -a "$summary"
   else
     (cd "$dir" && ./fuzz_$t --runs "$runs" --seed 1 "$seeds") >"$log" 2>&1 ||
-      { tail -20 "$log"; echo "fuzz_$t: FOUND A CRASH (see $log)" | tee -a "$summary"; exit 1; }
+      { tail -20 "$log"; echo "fuzz_$t: FAILED: a crash, a hang or an error (see $log)" | tee -a "$summary"; exit 1; }
     tail -1 "$log" | tee -a "$summary"
   fi
 done

@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "io/store_error.hpp"
+
 namespace benthic::h5 {
 
 ArchiveTable ArchiveTable::create(const Group& parent, std::size_t dimension) {
@@ -35,6 +37,18 @@ void ArchiveTable::write(const Group& parent, const NoveltyArchive& archive,
 
 ArchiveTable ArchiveTable::open(const Group& parent) {
   return ArchiveTable(parent.open_group("archive"));
+}
+
+void ArchiveTable::check_columns(std::size_t rows) const {
+  for (const char* name : {"descriptor", "genome", "generation"}) {
+    if (!group_.contains(name))
+      throw StoreError(group_.file(), group_.member_path(name), "missing: the file is damaged");
+    const std::size_t stored = group_.open_dataset(name).rows();
+    if (stored < rows)
+      throw StoreError(group_.file(), group_.member_path(name),
+                       "holds " + std::to_string(stored) + " rows where the statistics count " +
+                           std::to_string(rows) + " archive entries: the file is damaged");
+  }
 }
 
 std::size_t ArchiveTable::rows() const {

@@ -21,6 +21,8 @@ class ArchiveTable {
   static ArchiveTable open(const Group& parent);
 
   std::size_t rows() const;
+  // StoreError naming the first column that is missing or holds fewer than `rows` entries.
+  void check_columns(std::size_t rows) const;
   std::size_t dimension() const;
 
   // Appends the entries of `archive` this table does not hold yet (from rows() on). StoreError

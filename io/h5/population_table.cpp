@@ -3,6 +3,7 @@
 #include <string>
 
 #include "io/h5/attribute.hpp"
+#include "io/store_error.hpp"
 
 namespace benthic::h5 {
 namespace {
@@ -170,6 +171,21 @@ PopulationTable PopulationTable::create(const Group& parent, std::size_t descrip
 
 PopulationTable PopulationTable::open(const Group& parent) {
   return {parent.open_group("individuals"), parent.open_group("proteins")};
+}
+
+void PopulationTable::check_columns(std::size_t rows) const {
+  Columns{}.emit([&](const char* group_name, const char* name, const auto&, std::size_t) {
+    const bool individual = std::string_view(group_name) == kIndividuals;
+    const Group& group = individual ? individuals_ : proteins_;
+    if (!group.contains(name))
+      throw StoreError(group.file(), group.member_path(name), "missing: the file is damaged");
+    if (!individual) return;
+    const std::size_t stored = group.open_dataset(name).rows();
+    if (stored < rows)
+      throw StoreError(group.file(), group.member_path(name),
+                       "holds " + std::to_string(stored) + " rows where the statistics count " +
+                           std::to_string(rows) + " individuals: the file is damaged");
+  });
 }
 
 std::size_t PopulationTable::rows() const {

@@ -33,6 +33,10 @@ class PopulationTable {
   static PopulationTable open(const Group& parent);
 
   std::size_t rows() const;  // individuals stored
+  // StoreError naming the first column of individuals/ or proteins/ that is missing, or of
+  // individuals/ that holds fewer than `rows` rows (a damaged file: only a replay of that
+  // generation would have found it).
+  void check_columns(std::size_t rows) const;
   std::size_t protein_rows() const;
   std::size_t descriptor_dimension() const;
 

@@ -355,6 +355,55 @@ TEST_F(Resume, RunIntoADirectoryAnotherProcessIsWritingSaysItIsInUse) {
   EXPECT_THAT(refused.output, AllOf(HasSubstr("in use"), Not(HasSubstr("benthic resume"))));
 }
 
+// runs/survival-1.h5 copied over runs/nm0-1.h5: info showed survival-1's numbers under nm0-1,
+// compare counted survival-1 twice, resume said the experiment was finished, all with status 0.
+TEST_F(Resume, ARunFileOfAnotherRunIsRefusedByInfoCompareAndResumeChangingNothing) {
+  fs::copy(reference_dir(), dir(), fs::copy_options::recursive);
+  fs::copy_file(dir() / "runs" / "survival-1.h5", dir() / "runs" / "nm0-1.h5",
+                fs::copy_options::overwrite_existing);
+  const fs::path before = here_ / "before";
+  fs::copy(dir(), before, fs::copy_options::recursive);
+  const std::string belongs = "runs/nm0-1.h5: belongs to run survival-1";
+  for (const std::vector<std::string>& command :
+       {std::vector<std::string>{"info", dir().string()},
+        {"info", "--json", dir().string()},
+        {"compare", dir().string()},
+        {"resume", dir().string(), "--set", "evolution.generations=6"}}) {
+    const Outcome o = run(command, log(command[0]));
+    EXPECT_EQ(o.status, 1) << command[0] << ": " << o.output;
+    EXPECT_THAT(o.output, HasSubstr(belongs)) << command[0];
+  }
+  EXPECT_EQ(differences(before, dir()), "");
+}
+
+// A finished run file without one dataset of individuals/ or archive/ passed info, compare and
+// resume; only replay noticed, and `resume --set evolution.generations=N` extended the other
+// runs, failing late. Every reader now checks every table: info and compare refuse the file,
+// resume says so before changing anything and does that run again (as for any damaged file).
+TEST_F(Resume, AMissingDatasetIsFoundByEveryReaderFirst) {
+  for (const char* dataset : {"individuals/beta", "archive/genome"}) {
+    fs::remove_all(dir());
+    fs::copy(reference_dir(), dir(), fs::copy_options::recursive);
+    {
+      const h5::File file = h5::File::open(dir() / "runs" / "nm0-1.h5", h5::Access::read_write);
+      const std::string path(dataset);
+      file.open_group(path.substr(0, path.find('/'))).remove(path.substr(path.find('/') + 1));
+    }
+    const std::string missing = "runs/nm0-1.h5: /" + std::string(dataset) + ": missing";
+    for (const std::vector<std::string>& command :
+         {std::vector<std::string>{"info", dir().string()}, {"compare", dir().string()}}) {
+      const Outcome o = run(command, log(command[0]));
+      EXPECT_EQ(o.status, 1) << dataset << ", " << command[0] << ": " << o.output;
+      EXPECT_THAT(o.output, HasSubstr(missing)) << command[0];
+    }
+    const Outcome resumed = resume();
+    EXPECT_EQ(resumed.status, 0) << resumed.output;
+    EXPECT_THAT(resumed.output,
+                AllOf(HasSubstr("run nm0-1 starts over from generation 0"), HasSubstr(missing)));
+    EXPECT_EQ(differences(reference_dir(), dir()), "") << dataset;
+  }
+}
+
 TEST_F(Resume, ExtendingAFinishedJobEqualsRunningItLongerFromTheStart) {
   const Outcome shorter =
       run({"run", job().string(), "--out", dir().string(), "--set", "evolution.generations=3"},
