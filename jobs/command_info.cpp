@@ -116,6 +116,16 @@ Json experiment_json(const std::filesystem::path& directory) {
       run["generations_done"] = stored["generations_done"];
       run["best"] = stored["best"];
       run["archive_size"] = stored["archive_size"];
+      // The checkpoint resume would continue from, read as resume reads it; a newer one that
+      // is damaged is a problem (resume would fall back, losing generations).
+      const CheckpointSearch search = find_newest_checkpoint(
+          directory / "checkpoints" / entry.spec.name(), stored["generations_done"].get<int>());
+      run["resume_from"] = search.checkpoint
+                               ? Json{{"file", search.path.string()},
+                                      {"generation", search.checkpoint->state.generation}}
+                               : Json(nullptr);
+      run["checkpoint_problems"] = search.warnings;
+      if (!search.warnings.empty()) damaged = true;
     } catch (const std::exception& e) {
       std::string error = e.what();
       // A kill in the middle of an append damages at most one of the two copies.
@@ -229,6 +239,17 @@ void print_experiment(std::ostream& out, const Json& info) {
                   run["status"].get<std::string>().c_str(), done.c_str(),
                   best_text(run["best"]).c_str(), run["archive_size"].get<std::size_t>());
     out << line;
+    const std::string indent(2 + 16 + 1, ' ');
+    if (run.contains("resume_from")) {
+      const Json& from = run["resume_from"];
+      out << indent << "resume continues from "
+          << (from.is_null() ? std::string("generation 0 (no usable checkpoint)")
+                             : from["file"].get<std::string>() + " (generation " +
+                                   std::to_string(from["generation"].get<int>()) + ")")
+          << "\n";
+      for (const Json& problem : run["checkpoint_problems"])
+        out << indent << "DAMAGED checkpoint: " << problem.get<std::string>() << "\n";
+    }
   }
 }
 
@@ -295,7 +316,8 @@ void add_info_command(CLI::App& app, const Console& console) {
       print_other(console.out, info);
     }
     if (info.value("damaged", false))
-      throw std::runtime_error(args->path + ": some run files are damaged (see above)");
+      throw std::runtime_error(args->path +
+                               ": some run files or checkpoints are damaged (see above)");
   });
 }
 

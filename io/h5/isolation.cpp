@@ -2,6 +2,7 @@
 
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -29,7 +30,14 @@ void survive_reading(const std::filesystem::path& file, const std::function<void
     return;
   }
   if (pid == 0) {
-    ::close(ends[0]);
+    // The child holds no descriptor of the parent's but the pipe: not the experiment
+    // directory's lock above all (flock: held while any copy is open, so a resume started
+    // right after the parent was killed would find the directory in use). It dies with the
+    // parent.
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    const int keep = ends[1];
+    if (keep > 3) ::close_range(3, static_cast<unsigned>(keep) - 1, 0);
+    ::close_range(static_cast<unsigned>(keep) + 1, ~0u, 0);
     // A crash ends the child as the signal does, whatever handlers the parent has.
     for (const int signal : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::signal(signal, SIG_DFL);
     char outcome = 'r';

@@ -14,8 +14,9 @@ namespace benthic::h5 {
 // Runs `read` in a forked child process. Returns when the child finished `read` (whether it
 // returned or threw: the caller's own read then gives the same result or the same error);
 // throws StoreError(file, "", "damaged HDF5 file: reading it crashed the HDF5 library (...)")
-// when the child died, or did not finish within `seconds`. The child writes nothing and leaves
-// with _exit.
+// when the child died, or did not finish within `seconds`. The child writes nothing, holds none
+// of the parent's descriptors (a directory lock would outlive the parent), dies with the parent
+// and leaves with _exit.
 void survive_reading(const std::filesystem::path& file, const std::function<void()>& read,
                      double seconds = 600);
 

@@ -4,6 +4,7 @@
 // wild pointer, crash only after other reads). Read directly it ends the process with SIGSEGV; the
 // readers read them in a child process first (io/h5/isolation.hpp) and refuse them with a
 // StoreError.
+#include <fcntl.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -41,6 +42,18 @@ TEST(DamagedFiles, AReadThatOnlyThrowsIsLeftToTheCaller) {
                     "x.h5", [] { ::pause(); }, 0.2);
               }),
               HasSubstr("did not finish reading it in 0 s"));
+}
+
+// The child held the parent's descriptors, the experiment directory's lock among them: a
+// resume started just after a kill -9 of a process reading a file found the directory in use.
+TEST(DamagedFiles, TheReadingChildHoldsNoneOfTheParentsDescriptors) {
+  test::TempDirectory here;
+  const int fd = ::open((here / "lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  ASSERT_GE(fd, 0);
+  EXPECT_NO_THROW(h5::survive_reading("x.h5", [fd] {
+    if (::fcntl(fd, F_GETFD) != -1) std::abort();  // still open in the child
+  }));
+  ::close(fd);
 }
 
 }  // namespace

@@ -404,6 +404,40 @@ TEST_F(Resume, AMissingDatasetIsFoundByEveryReaderFirst) {
   }
 }
 
+// info exited 0 and called every run healthy with the newest checkpoint truncated, a byte
+// flipped or a dataset deleted, although resume would fall back to an older one.
+TEST_F(Resume, InfoChecksTheCheckpointsAndSaysWhichOneResumeWouldUse) {
+  const fs::path newest = fs::path("checkpoints") / "nm0-1" / "gen-00004.ckpt.h5";
+  const std::vector<std::function<void(const fs::path&)>> damages{
+      [](const fs::path& f) { fs::resize_file(f, fs::file_size(f) / 2); },
+      [](const fs::path& f) { test::flip_byte(f, fs::file_size(f) - 100); },
+      [](const fs::path& f) {
+        const h5::File file = h5::File::open(f, h5::Access::read_write);
+        file.remove(file.members().front());
+      }};
+  for (std::size_t i = 0; i < damages.size(); ++i) {
+    fs::remove_all(dir());
+    fs::copy(reference_dir(), dir(), fs::copy_options::recursive);
+    const Outcome healthy = run({"info", dir().string()}, log("info"));
+    EXPECT_EQ(healthy.status, 0) << healthy.output;
+    EXPECT_THAT(healthy.output, HasSubstr("resume continues from " + (dir() / newest).string() +
+                                          " (generation 4)"));
+    damages[i](dir() / newest);
+    const Outcome info = run({"info", dir().string()}, log("info"));
+    EXPECT_EQ(info.status, 1) << i << ": " << info.output;
+    EXPECT_THAT(
+        info.output,
+        AllOf(HasSubstr("DAMAGED checkpoint: checkpoint skipped: " + (dir() / newest).string()),
+              HasSubstr("resume continues from " +
+                        (dir() / "checkpoints" / "nm0-1" / "gen-00003.ckpt.h5").string())))
+        << i;
+    const Outcome json = run({"info", "--json", dir().string()}, log("json"));
+    EXPECT_EQ(json.status, 1) << i;
+    EXPECT_THAT(json.output, HasSubstr("\"checkpoint_problems\": [\n        \"checkpoint skipped"))
+        << i;
+  }
+}
+
 TEST_F(Resume, ExtendingAFinishedJobEqualsRunningItLongerFromTheStart) {
   const Outcome shorter =
       run({"run", job().string(), "--out", dir().string(), "--set", "evolution.generations=3"},
