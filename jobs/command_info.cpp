@@ -76,7 +76,14 @@ Json run_json(const std::filesystem::path& path) {
 
 Json experiment_json(const std::filesystem::path& directory) {
   const std::filesystem::path path = directory / "experiment.h5";
-  const ExperimentRecord record = read_experiment_file(path);
+  ExperimentRecord record;
+  try {
+    record = read_experiment_file(path);
+  } catch (const StoreError& e) {
+    throw StoreError(path, e.object(),
+                     e.problem() + "; `benthic resume " + directory.string() +
+                         "` makes it again from the run files");
+  }
   const JobParams job = job_from_json(record.job_json, path.string() + " (its job)");
   Json info{{"kind", "experiment"},
             {"file", path.string()},

@@ -77,16 +77,51 @@ std::vector<std::pair<int, std::filesystem::path>> trajectory_files(
   return found;
 }
 
+// The best genome of `generation` replayed into `path` (and its XDMF) again, from the population
+// the run file stores, as ExperimentStore::record_trajectory_of_best recorded it.
+void record_trajectory_again(const std::filesystem::path& path, const std::filesystem::path& run,
+                             const RunSpec& spec, int generation, const JobParams& job,
+                             const std::string& job_json, const std::string& program_version) {
+  const std::vector<Individual> population =
+      RunFile::open(run, h5::Access::read_only).generation(generation);
+  if (population.empty()) return;
+  const auto best = std::max_element(population.begin(), population.end(),
+                                     [](const Individual& a, const Individual& b) {
+                                       return a.evaluation.survival < b.evaluation.survival;
+                                     });
+  TrajectoryInfo info;
+  info.job_json = job_json;
+  info.genome_json = genome_to_json(best->genome);
+  info.run = spec.name();
+  info.generation = generation;
+  info.genome = best->id;
+  info.survival = best->evaluation.survival;
+  info.program_version = program_version;
+  const EvaluationGuards guards = guards_of(job);
+  record_trajectory(path, job.world, best->genome, job.output.frame_interval, info,
+                    {guards.max_steps, guards.wall_seconds});
+}
+
 // Removes the trajectories a resumed run will write again, and those its job no longer asks
 // for (the old last generation of an extended run); the others get the job as it now is. The
-// directory then ends as an uninterrupted job leaves it.
+// directory then ends as an uninterrupted job leaves it. A trajectory is derived data: one that
+// is damaged is recorded again from the run file (and said so in `notes`).
 void update_trajectories(const std::filesystem::path& directory, int from_generation,
-                         const JobParams& job, const std::string& job_json) {
+                         const JobParams& job, const std::string& job_json,
+                         const std::filesystem::path& run, const RunSpec& spec,
+                         const std::string& program_version, std::vector<std::string>& notes) {
   for (const auto& [generation, path] : trajectory_files(directory)) {
-    if (generation >= from_generation || !trajectory_due(generation, job))
+    if (generation >= from_generation || !trajectory_due(generation, job)) {
       std::filesystem::remove(path);
-    else if (path.extension() == ".h5")
-      replace_trajectory_job(path, job_json);
+    } else if (path.extension() == ".h5") {
+      try {
+        replace_trajectory_job(path, job_json);
+      } catch (const StoreError& e) {
+        record_trajectory_again(path, run, spec, generation, job, job_json, program_version);
+        notes.push_back("run " + spec.name() + ": trajectory " + path.string() + " was damaged (" +
+                        e.problem() + "); recorded again from " + run.string());
+      }
+    }
   }
 }
 
@@ -187,7 +222,8 @@ ResumePoint find_resume_point(const ExperimentLayout& layout, const RunSpec& spe
 // Brings a run's files back to its resume point — the run file truncated to the checkpoint's
 // generation, later checkpoints and trajectories removed — and makes the run.
 Run continue_from(const ExperimentLayout& layout, ResumePoint point, const JobParams& job,
-                  const std::string& job_json, const h5::Provenance& provenance) {
+                  const std::string& job_json, const h5::Provenance& provenance,
+                  std::vector<std::string>& notes) {
   const RunSpec& spec = point.spec;
   const MirroredRunFile run_file(layout.run_file(spec));
   const std::filesystem::path checkpoints = layout.checkpoint_directory(spec);
@@ -212,10 +248,63 @@ Run continue_from(const ExperimentLayout& layout, ResumePoint point, const JobPa
   }
   run_file.truncate(run->generation());
   remove_checkpoints_after(checkpoints, point.checkpoint ? run->generation() : -1);
-  update_trajectories(layout.trajectory_directory(spec), run->generation(), job, job_json);
+  update_trajectories(layout.trajectory_directory(spec), run->generation(), job, job_json,
+                      run_file.path(), spec, provenance.program_version, notes);
   run_file.replace_job(job_json);
   if (run->finished()) run_file.finish();
   return std::move(*run);
+}
+
+// experiment.h5 made again from the run files, which hold everything it lists (each run's
+// identity, generations done, the job and who made it); StoreError naming what is missing when
+// they do not make a whole experiment.
+ExperimentRecord record_from_run_files(const ExperimentLayout& layout, const std::string& damage) {
+  const std::filesystem::path runs = layout.directory / "runs";
+  std::vector<RunFileHeader> headers;
+  std::vector<int> done;
+  std::error_code error;
+  if (std::filesystem::is_directory(runs, error))
+    for (const auto& entry : std::filesystem::directory_iterator(runs))
+      if (entry.path().extension() == ".h5") {
+        const MirroredRunFile copies(entry.path());
+        const RunFile file = RunFile::open(copies.readable_copy(), h5::Access::read_only);
+        headers.push_back(file.header());
+        done.push_back(file.generations_done());
+      }
+  if (headers.empty())
+    throw StoreError(layout.experiment_file(), "",
+                     damage +
+                         ", and runs/ holds no run file to "
+                         "make it again from");
+  // The job with the most generations: a kill while resume raised them leaves both.
+  std::size_t newest = 0;
+  for (std::size_t i = 0; i < headers.size(); ++i)
+    if (job_from_json(headers[i].job_json).evo.evolution.generations >
+        job_from_json(headers[newest].job_json).evo.evolution.generations)
+      newest = i;
+  const JobParams job = job_from_json(headers[newest].job_json);
+  ExperimentRecord record;
+  record.name = headers[newest].experiment;
+  record.job_json = headers[newest].job_json;
+  record.generations = job.evo.evolution.generations;
+  record.provenance = headers[newest].provenance;
+  for (const RunSpec& spec : expand_runs(job.experiment)) {
+    const auto found = std::find_if(headers.begin(), headers.end(), [&](const RunFileHeader& h) {
+      return h.spec.name() == spec.name();
+    });
+    if (found == headers.end())
+      throw StoreError(layout.experiment_file(), "",
+                       damage + ", and the run file of " + spec.name() +
+                           " is missing: it cannot be made again from the run files");
+    const std::string mismatch = run_identity_mismatch(*found, spec, record.name, record.job_json);
+    if (!mismatch.empty()) throw StoreError(layout.run_file(spec), "", mismatch);
+    const int generations = done[static_cast<std::size_t>(found - headers.begin())];
+    record.runs.push_back(
+        {spec, ExperimentLayout::run_file_name(spec),
+         generations >= record.generations ? RunStatus::finished : RunStatus::stopped,
+         generations});
+  }
+  return record;
 }
 
 // Fans the driver's events out to the store first (so nothing is printed that is not stored),
@@ -363,13 +452,21 @@ ResumedExperiment ExperimentStore::resume(const std::filesystem::path& directory
                              "run JOB.toml --out " +
                              directory.string() + "`");
   DirectoryLock lock(layout.lock_file());
-  ExperimentRecord record = read_experiment_file(layout.experiment_file());
+  std::vector<std::string> notes;
+  ExperimentRecord record;
+  try {
+    record = read_experiment_file(layout.experiment_file());
+  } catch (const StoreError& e) {
+    // Derived from the run files, and rewritten whole after every generation: made again.
+    record = record_from_run_files(layout, e.what());
+    notes.push_back(layout.experiment_file().string() + " was damaged (" + e.problem() +
+                    "); made again from the run files");
+  }
   const std::string stored_source = layout.experiment_file().string() + " (its job)";
   const JobParams stored = job_from_json(record.job_json, stored_source);
   const JobParams job =
       overrides.empty() ? stored : parse_job(job_to_toml(stored), stored_source, overrides).params;
 
-  std::vector<std::string> notes;
   const std::vector<std::string> changed = differences_but_generations(stored, job);
   if (!changed.empty())
     throw std::runtime_error("cannot resume " + directory.string() +
@@ -409,7 +506,7 @@ ResumedExperiment ExperimentStore::resume(const std::filesystem::path& directory
   }
   std::vector<Run> runs;
   for (ResumePoint& point : points) {
-    Run run = continue_from(layout, std::move(point), job, record.job_json, provenance);
+    Run run = continue_from(layout, std::move(point), job, record.job_json, provenance, notes);
     RunEntry& entry = record.runs.at(run.spec().index);
     entry.generations_done = run.generation();
     entry.status = run.finished() ? RunStatus::finished : RunStatus::running;

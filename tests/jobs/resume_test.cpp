@@ -438,6 +438,31 @@ TEST_F(Resume, InfoChecksTheCheckpointsAndSaysWhichOneResumeWouldUse) {
   }
 }
 
+// A damaged trajectory (replay makes it again) or a damaged experiment.h5 attribute made resume
+// refuse the whole experiment with no remedy. Both are derived from the run files: made again,
+// and the directory ends as an uninterrupted job leaves it.
+TEST_F(Resume, ADamagedTrajectoryOrExperimentFileIsMadeAgainFromTheRunFiles) {
+  fs::copy(reference_dir(), dir(), fs::copy_options::recursive);
+  const fs::path trajectory = dir() / "trajectories" / "nm0-1" / "gen-00002.h5";
+  fs::resize_file(trajectory, fs::file_size(trajectory) / 2);
+  {
+    const h5::File file = h5::File::open(dir() / "experiment.h5", h5::Access::read_write);
+    ASSERT_GE(H5Adelete(file.id(), "generations"), 0);
+  }
+  const Outcome info = run({"info", dir().string()}, log("info"));
+  EXPECT_EQ(info.status, 1);
+  EXPECT_THAT(info.output, HasSubstr("`benthic resume " + dir().string() + "` makes it again"));
+  const Outcome resumed = resume();
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  EXPECT_THAT(resumed.output,
+              AllOf(HasSubstr((dir() / "experiment.h5").string() +
+                              " was damaged (attribute 'generations' is missing"),
+                    HasSubstr("made again from the run files"),
+                    HasSubstr("trajectory " + trajectory.string() + " was damaged"),
+                    HasSubstr("recorded again from " + (dir() / "runs" / "nm0-1.h5").string())));
+  EXPECT_EQ(differences(reference_dir(), dir()), "");
+}
+
 TEST_F(Resume, ExtendingAFinishedJobEqualsRunningItLongerFromTheStart) {
   const Outcome shorter =
       run({"run", job().string(), "--out", dir().string(), "--set", "evolution.generations=3"},
