@@ -18,11 +18,13 @@
 
 #include "evo/evaluator.hpp"
 #include "evo/run.hpp"
+#include "io/experiment_file.hpp"
 #include "io/genome_file.hpp"
 #include "io/h5/attribute.hpp"
 #include "io/h5/file.hpp"
 #include "io/job_file.hpp"
 #include "io/run_file.hpp"
+#include "io/store_error.hpp"
 #include "io/trajectory_file.hpp"
 #include "jobs/cli_checks.hpp"
 #include "jobs/commands.hpp"
@@ -77,6 +79,20 @@ Chosen choose_genome(const ReplayArguments& args) {
       RunFile::open(MirroredRunFile(args.run_file).readable_copy(), h5::Access::read_only);
   Chosen chosen;
   chosen.header = file.header();
+  // In an experiment directory (DIR/runs/NAME.h5), the file must be the run experiment.h5 lists.
+  const std::filesystem::path path(args.run_file);
+  const std::filesystem::path experiment = path.parent_path().parent_path() / "experiment.h5";
+  if (path.parent_path().filename() == "runs" && std::filesystem::exists(experiment)) {
+    const ExperimentRecord record = read_experiment_file(experiment);
+    const std::string name = "runs/" + path.filename().string();
+    for (const RunEntry& entry : record.runs)
+      if (entry.file == name) {
+        const std::string mismatch =
+            run_identity_mismatch(chosen.header, entry.spec, record.name, record.job_json);
+        if (!mismatch.empty())
+          throw StoreError(path, "", mismatch + "; put the run's own file back");
+      }
+  }
   chosen.job = job_from_json(chosen.header.job_json, args.run_file + " (its job)");
   const std::string run = "run " + chosen.header.spec.name() + " (" + args.run_file + ")";
   const int done = file.generations_done();

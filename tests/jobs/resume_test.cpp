@@ -368,6 +368,7 @@ TEST_F(Resume, ARunFileOfAnotherRunIsRefusedByInfoCompareAndResumeChangingNothin
        {std::vector<std::string>{"info", dir().string()},
         {"info", "--json", dir().string()},
         {"compare", dir().string()},
+        {"replay", (dir() / "runs" / "nm0-1.h5").string(), "--out", (here_ / "x.h5").string()},
         {"resume", dir().string(), "--set", "evolution.generations=6"}}) {
     const Outcome o = run(command, log(command[0]));
     EXPECT_EQ(o.status, 1) << command[0] << ": " << o.output;
