@@ -26,14 +26,15 @@ tests/fuzz/make_corpus.sh "$build/jobs/benthic" "$dir/seeds/hdf5"
 summary=$build/fuzz-summary.txt
 echo "== $(date -u '+%Y-%m-%d %H:%M UTC') $(git rev-parse --short HEAD 2>/dev/null) $preset, $runs runs each" >>"$summary"
 for t in $targets; do
+  # libhdf5 leaks a few blocks on some damaged files (docs/bad-input.md): no leak check there.
   case $t in
-    job_file | genome) seeds=$dir/seeds/$t ;;
-    *) seeds=$dir/seeds/hdf5/$t ;;
+    job_file | genome) seeds=$dir/seeds/$t leaks=1 ;;
+    *) seeds=$dir/seeds/hdf5/$t leaks=0 ;;
   esac
   log=$dir/fuzz_$t.log
   if [ $preset = fuzz ]; then
     mkdir -p "$dir/corpus/$t"
-    (cd "$dir" && ./fuzz_$t -runs="$runs" -seed=1 -rss_limit_mb=4096 -timeout=60 -print_final_stats=1 \
+    (cd "$dir" && ASAN_OPTIONS=detect_leaks=$leaks ./fuzz_$t -runs="$runs" -seed=1 -rss_limit_mb=4096 -timeout=60 -detect_leaks=$leaks -print_final_stats=1 \
       "corpus/$t" "$seeds") >"$log" 2>&1 || { tail -40 "$log"; echo "fuzz_$t: FAILED: a crash, a hang or an error (see $log)" | tee -a "$summary"; exit 1; }
     line=$(grep -E '^Done [0-9]+ runs' "$log" | tail -1)
     echo "fuzz_$t: $line" | tee -a "$summary"
