@@ -23,7 +23,10 @@ std::vector<std::string> names_of(const auto& names, std::size_t count) {
 }
 
 std::string in_quotes(std::string_view s) {
-  return "'" + std::string(s) + "'";
+  // Appended, not `"'" + std::string(s)`: GCC 12 warns about that wrongly (-Wrestrict) once
+  // inlined.
+  std::string quoted(1, '\'');
+  return quoted.append(s).append(1, '\'');
 }
 
 std::string suggestion(std::string_view name, const std::vector<std::string>& candidates) {

@@ -351,7 +351,7 @@ TEST_F(GenomeFileTest, MoreRegulatoryProteinsThanAnyCapAreRefused) {
   nlohmann::json original = nlohmann::json::parse(sample_text("original_2016_regul.json"));
   nlohmann::json regul = nlohmann::json::object();
   for (std::size_t i = 0; i <= kMaxRegulatoryProteins; ++i)
-    regul["r" + std::to_string(i)] = original["proteins"]["output"]["a"];
+    regul[std::string(1, 'r').append(std::to_string(i))] = original["proteins"]["output"]["a"];
   original["proteins"]["regul"] = regul;
   expect_error(original.dump(), paper_grn(), "10001 regulatory proteins, at most 10000");
 }
