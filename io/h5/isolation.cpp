@@ -17,6 +17,11 @@ namespace benthic::h5 {
 
 void survive_reading(const std::filesystem::path& file, const std::function<void()>& read,
                      double seconds) {
+  if (seconds <= 0) {
+    std::error_code error;
+    const std::uintmax_t size = std::filesystem::file_size(file, error);
+    seconds = 60 + (error ? 0.0 : static_cast<double>(size) / 5e6);
+  }
   int ends[2];
   if (::pipe(ends) != 0) {
     read();  // no pipe, no child: read here as before

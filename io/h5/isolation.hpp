@@ -14,10 +14,12 @@ namespace benthic::h5 {
 // Runs `read` in a forked child process. Returns when the child finished `read` (whether it
 // returned or threw: the caller's own read then gives the same result or the same error);
 // throws StoreError(file, "", "damaged HDF5 file: reading it crashed the HDF5 library (...)")
-// when the child died, or did not finish within `seconds`. The child writes nothing, holds none
-// of the parent's descriptors (a directory lock would outlive the parent), dies with the parent
-// and leaves with _exit.
+// when the child died, or did not finish within `seconds` (then it is killed). The child writes
+// nothing, holds none of the parent's descriptors (a directory lock would outlive the parent), dies
+// with the parent and leaves with _exit. `seconds` 0 (the default): 60 s plus one per 5 MB of the
+// file, far more than a whole file takes to read, and short enough for a user waiting on a file
+// that makes the library loop (fuzzing found a trajectory whose damaged global heap does).
 void survive_reading(const std::filesystem::path& file, const std::function<void()>& read,
-                     double seconds = 600);
+                     double seconds = 0);
 
 }  // namespace benthic::h5

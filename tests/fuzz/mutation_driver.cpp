@@ -217,7 +217,7 @@ extern "C" void on_timeout(int) {
   std::exit(2);
 }
 
-unsigned timeout_seconds = 20;
+unsigned timeout_seconds = 100;  // more than a read in a child may take (io/h5/isolation)
 
 void run_one(const Bytes& data) {
   current_data = data.data();
