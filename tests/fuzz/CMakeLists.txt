@@ -41,8 +41,9 @@ foreach(target ${fuzz_text_targets} ${fuzz_hdf5_targets})
     # libFuzzer writes what it finds into its first corpus directory: a scratch one, not the seeds.
     set(work_corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus/${target})
     file(MAKE_DIRECTORY ${work_corpus})
+    # -timeout: above the 60 s a read in a child may take (io/h5/isolation.hpp).
     set(short_run fuzz_${target} -max_total_time=${fuzz_seconds_${target}} -seed=1
-                  -rss_limit_mb=4096 -timeout=30 ${work_corpus} ${seed_dir})
+                  -rss_limit_mb=4096 -timeout=100 ${work_corpus} ${seed_dir})
     # libhdf5 itself leaks a few blocks on some damaged files (LeakSanitizer: 3,392 bytes in 8
     # objects allocated inside libhdf5_serial.so.103 for one checkpoint): not ours to fix.
     if(target IN_LIST fuzz_hdf5_targets)
