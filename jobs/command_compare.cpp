@@ -6,6 +6,7 @@
 #include <fstream>
 #include <memory>
 
+#include "jobs/cli_checks.hpp"
 #include "jobs/commands.hpp"
 #include "jobs/compare.hpp"
 #include "jobs/shell_quote.hpp"
@@ -89,8 +90,11 @@ void add_compare_command(CLI::App& app, const Console& console) {
       ->add_option("INPUTS", o->inputs,
                    "experiment directories, array job directories or run files")
       ->required();
-  command->add_option("--generation", o->generation,
-                      "the generation of the tests (default: the last one every run reached)");
+  command
+      ->add_option("--generation", o->generation,
+                   "the generation of the tests (default: the last one every run reached)")
+      ->check(non_negative_number())
+      ->type_name("G");
   command->add_option("--label", o->labels, "name the runs read from DIR (an input) NAME")
       ->type_name("DIR=NAME");
   command

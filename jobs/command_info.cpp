@@ -76,7 +76,14 @@ Json run_json(const std::filesystem::path& path) {
 
 Json experiment_json(const std::filesystem::path& directory) {
   const std::filesystem::path path = directory / "experiment.h5";
-  const ExperimentRecord record = read_experiment_file(path);
+  ExperimentRecord record;
+  try {
+    record = read_experiment_file(path);
+  } catch (const StoreError& e) {
+    throw StoreError(path, e.object(),
+                     e.problem() + "; `benthic resume " + directory.string() +
+                         "` makes it again from the run files");
+  }
   const JobParams job = job_from_json(record.job_json, path.string() + " (its job)");
   Json info{{"kind", "experiment"},
             {"file", path.string()},
@@ -103,10 +110,29 @@ Json experiment_json(const std::filesystem::path& directory) {
     // that is whole.
     const MirroredRunFile copies(directory / entry.file);
     try {
+      // The run file must be the run experiment.h5 lists (a copied-over file is not).
+      const std::string mismatch = run_identity_mismatch(
+          RunFile::open(copies.readable_copy(), h5::Access::read_only).header(), entry.spec,
+          record.name, record.job_json);
+      if (!mismatch.empty())
+        throw StoreError(directory / entry.file, "",
+                         mismatch +
+                             "; put the run's own file back, or delete it and `benthic "
+                             "resume` does the run again");
       const Json stored = run_json(copies.readable_copy());
       run["generations_done"] = stored["generations_done"];
       run["best"] = stored["best"];
       run["archive_size"] = stored["archive_size"];
+      // The checkpoint resume would continue from, read as resume reads it; a newer one that
+      // is damaged is a problem (resume would fall back, losing generations).
+      const CheckpointSearch search = find_newest_checkpoint(
+          directory / "checkpoints" / entry.spec.name(), stored["generations_done"].get<int>());
+      run["resume_from"] = search.checkpoint
+                               ? Json{{"file", search.path.string()},
+                                      {"generation", search.checkpoint->state.generation}}
+                               : Json(nullptr);
+      run["checkpoint_problems"] = search.warnings;
+      if (!search.warnings.empty()) damaged = true;
     } catch (const std::exception& e) {
       std::string error = e.what();
       // A kill in the middle of an append damages at most one of the two copies.
@@ -220,6 +246,17 @@ void print_experiment(std::ostream& out, const Json& info) {
                   run["status"].get<std::string>().c_str(), done.c_str(),
                   best_text(run["best"]).c_str(), run["archive_size"].get<std::size_t>());
     out << line;
+    const std::string indent(2 + 16 + 1, ' ');
+    if (run.contains("resume_from")) {
+      const Json& from = run["resume_from"];
+      out << indent << "resume continues from "
+          << (from.is_null() ? std::string("generation 0 (no usable checkpoint)")
+                             : from["file"].get<std::string>() + " (generation " +
+                                   std::to_string(from["generation"].get<int>()) + ")")
+          << "\n";
+      for (const Json& problem : run["checkpoint_problems"])
+        out << indent << "DAMAGED checkpoint: " << problem.get<std::string>() << "\n";
+    }
   }
 }
 
@@ -286,7 +323,8 @@ void add_info_command(CLI::App& app, const Console& console) {
       print_other(console.out, info);
     }
     if (info.value("damaged", false))
-      throw std::runtime_error(args->path + ": some run files are damaged (see above)");
+      throw std::runtime_error(args->path +
+                               ": some run files or checkpoints are damaged (see above)");
   });
 }
 

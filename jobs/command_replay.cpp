@@ -19,13 +19,16 @@
 
 #include "evo/evaluator.hpp"
 #include "evo/run.hpp"
+#include "io/experiment_file.hpp"
 #include "io/genome_file.hpp"
 #include "io/h5/attribute.hpp"
 #include "io/h5/file.hpp"
 #include "io/job_file.hpp"
 #include "io/model_revision_check.hpp"
 #include "io/run_file.hpp"
+#include "io/store_error.hpp"
 #include "io/trajectory_file.hpp"
+#include "jobs/cli_checks.hpp"
 #include "jobs/commands.hpp"
 #include "jobs/evaluator_factory.hpp"
 
@@ -80,6 +83,20 @@ Chosen choose_genome(const ReplayArguments& args) {
       RunFile::open(MirroredRunFile(args.run_file).readable_copy(), h5::Access::read_only);
   Chosen chosen;
   chosen.header = file.header();
+  // In an experiment directory (DIR/runs/NAME.h5), the file must be the run experiment.h5 lists.
+  const std::filesystem::path path(args.run_file);
+  const std::filesystem::path experiment = path.parent_path().parent_path() / "experiment.h5";
+  if (path.parent_path().filename() == "runs" && std::filesystem::exists(experiment)) {
+    const ExperimentRecord record = read_experiment_file(experiment);
+    const std::string name = "runs/" + path.filename().string();
+    for (const RunEntry& entry : record.runs)
+      if (entry.file == name) {
+        const std::string mismatch =
+            run_identity_mismatch(chosen.header, entry.spec, record.name, record.job_json);
+        if (!mismatch.empty())
+          throw StoreError(path, "", mismatch + "; put the run's own file back");
+      }
+  }
   chosen.job = job_from_json(chosen.header.job_json, args.run_file + " (its job)");
   require_current_model_revision(chosen.job, args.run_file,
                                  chosen.header.provenance.program_version, "replaying it");
@@ -413,7 +430,7 @@ void add_replay_command(CLI::App& app, const Console& console) {
   command
       ->add_option("--generation", args->generation,
                    "the generation whose individual is replayed (default: the last one stored)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(non_negative_number())
       ->type_name("G");
   command
       ->add_option("--genome", args->genome,
@@ -434,7 +451,7 @@ void add_replay_command(CLI::App& app, const Console& console) {
                    "the times of the pictures, comma-separated (default: four evenly spaced "
                    "frames, up to the last one with cells)")
       ->delimiter(',')
-      ->check(CLI::NonNegativeNumber)
+      ->check(non_negative_number())
       ->type_name("T1,T2,...");
   command
       ->add_option("--colour", args->colour,

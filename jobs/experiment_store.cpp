@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "engine/world/descriptors.hpp"
+#include "engine/world/simulate.hpp"
 #include "evo/breeding.hpp"
 #include "io/checkpoint.hpp"
 #include "io/genome_file.hpp"
@@ -77,16 +78,51 @@ std::vector<std::pair<int, std::filesystem::path>> trajectory_files(
   return found;
 }
 
+// The best genome of `generation` replayed into `path` (and its XDMF) again, from the population
+// the run file stores, as ExperimentStore::record_trajectory_of_best recorded it.
+void record_trajectory_again(const std::filesystem::path& path, const std::filesystem::path& run,
+                             const RunSpec& spec, int generation, const JobParams& job,
+                             const std::string& job_json, const std::string& program_version) {
+  const std::vector<Individual> population =
+      RunFile::open(run, h5::Access::read_only).generation(generation);
+  if (population.empty()) return;
+  const auto best = std::max_element(population.begin(), population.end(),
+                                     [](const Individual& a, const Individual& b) {
+                                       return a.evaluation.survival < b.evaluation.survival;
+                                     });
+  TrajectoryInfo info;
+  info.job_json = job_json;
+  info.genome_json = genome_to_json(best->genome);
+  info.run = spec.name();
+  info.generation = generation;
+  info.genome = best->id;
+  info.survival = best->evaluation.survival;
+  info.program_version = program_version;
+  const EvaluationGuards guards = guards_of(job);
+  record_trajectory(path, job.world, best->genome, job.output.frame_interval, info,
+                    {guards.max_steps, guards.wall_seconds});
+}
+
 // Removes the trajectories a resumed run will write again, and those its job no longer asks
 // for (the old last generation of an extended run); the others get the job as it now is. The
-// directory then ends as an uninterrupted job leaves it.
+// directory then ends as an uninterrupted job leaves it. A trajectory is derived data: one that
+// is damaged is recorded again from the run file (and said so in `notes`).
 void update_trajectories(const std::filesystem::path& directory, int from_generation,
-                         const JobParams& job, const std::string& job_json) {
+                         const JobParams& job, const std::string& job_json,
+                         const std::filesystem::path& run, const RunSpec& spec,
+                         const std::string& program_version, std::vector<std::string>& notes) {
   for (const auto& [generation, path] : trajectory_files(directory)) {
-    if (generation >= from_generation || !trajectory_due(generation, job))
+    if (generation >= from_generation || !trajectory_due(generation, job)) {
       std::filesystem::remove(path);
-    else if (path.extension() == ".h5")
-      replace_trajectory_job(path, job_json);
+    } else if (path.extension() == ".h5") {
+      try {
+        replace_trajectory_job(path, job_json);
+      } catch (const StoreError& e) {
+        record_trajectory_again(path, run, spec, generation, job, job_json, program_version);
+        notes.push_back("run " + spec.name() + ": trajectory " + path.string() + " was damaged (" +
+                        e.problem() + "); recorded again from " + run.string());
+      }
+    }
   }
 }
 
@@ -126,6 +162,21 @@ ResumePoint find_resume_point(const ExperimentLayout& layout, const RunSpec& spe
                               const JobParams& job, std::vector<std::string>& notes) {
   ResumePoint point{spec, std::nullopt, 0, false};
   const MirroredRunFile run_file(layout.run_file(spec));
+  // Another run's file copied over this one is refused before anything is changed, recover()
+  // included (starting the run over would destroy what may be the only copy of another run).
+  std::string mismatch;
+  try {
+    mismatch = run_identity_mismatch(
+        RunFile::open(run_file.readable_copy(), h5::Access::read_only).header(), spec,
+        job.experiment.name, job_to_json(job));
+  } catch (const StoreError&) {
+    // Damaged: recover() below repairs it from its mirror, or the run starts over.
+  }
+  if (!mismatch.empty())
+    throw StoreError(run_file.path(), "",
+                     mismatch +
+                         "; put the run's own file back, or delete it (and its mirror) "
+                         "and `benthic resume` does the run again");
   int done = 0;
   try {
     const std::string repaired = run_file.recover();
@@ -172,7 +223,8 @@ ResumePoint find_resume_point(const ExperimentLayout& layout, const RunSpec& spe
 // Brings a run's files back to its resume point — the run file truncated to the checkpoint's
 // generation, later checkpoints and trajectories removed — and makes the run.
 Run continue_from(const ExperimentLayout& layout, ResumePoint point, const JobParams& job,
-                  const std::string& job_json, const h5::Provenance& provenance) {
+                  const std::string& job_json, const h5::Provenance& provenance,
+                  std::vector<std::string>& notes) {
   const RunSpec& spec = point.spec;
   const MirroredRunFile run_file(layout.run_file(spec));
   const std::filesystem::path checkpoints = layout.checkpoint_directory(spec);
@@ -199,10 +251,63 @@ Run continue_from(const ExperimentLayout& layout, ResumePoint point, const JobPa
   remove_checkpoints_after(checkpoints, point.checkpoint ? run->generation() : -1);
   // A kill between a checkpoint's rename and the pruning of the oldest left one too many.
   keep_newest_checkpoints(checkpoints, job.output.checkpoints_kept);
-  update_trajectories(layout.trajectory_directory(spec), run->generation(), job, job_json);
+  update_trajectories(layout.trajectory_directory(spec), run->generation(), job, job_json,
+                      run_file.path(), spec, provenance.program_version, notes);
   run_file.replace_job(job_json);
   if (run->finished()) run_file.finish();
   return std::move(*run);
+}
+
+// experiment.h5 made again from the run files, which hold everything it lists (each run's
+// identity, generations done, the job and who made it); StoreError naming what is missing when
+// they do not make a whole experiment.
+ExperimentRecord record_from_run_files(const ExperimentLayout& layout, const std::string& damage) {
+  const std::filesystem::path runs = layout.directory / "runs";
+  std::vector<RunFileHeader> headers;
+  std::vector<int> done;
+  std::error_code error;
+  if (std::filesystem::is_directory(runs, error))
+    for (const auto& entry : std::filesystem::directory_iterator(runs))
+      if (entry.path().extension() == ".h5") {
+        const MirroredRunFile copies(entry.path());
+        const RunFile file = RunFile::open(copies.readable_copy(), h5::Access::read_only);
+        headers.push_back(file.header());
+        done.push_back(file.generations_done());
+      }
+  if (headers.empty())
+    throw StoreError(layout.experiment_file(), "",
+                     damage +
+                         ", and runs/ holds no run file to "
+                         "make it again from");
+  // The job with the most generations: a kill while resume raised them leaves both.
+  std::size_t newest = 0;
+  for (std::size_t i = 0; i < headers.size(); ++i)
+    if (job_from_json(headers[i].job_json).evo.evolution.generations >
+        job_from_json(headers[newest].job_json).evo.evolution.generations)
+      newest = i;
+  const JobParams job = job_from_json(headers[newest].job_json);
+  ExperimentRecord record;
+  record.name = headers[newest].experiment;
+  record.job_json = headers[newest].job_json;
+  record.generations = job.evo.evolution.generations;
+  record.provenance = headers[newest].provenance;
+  for (const RunSpec& spec : expand_runs(job.experiment)) {
+    const auto found = std::find_if(headers.begin(), headers.end(), [&](const RunFileHeader& h) {
+      return h.spec.name() == spec.name();
+    });
+    if (found == headers.end())
+      throw StoreError(layout.experiment_file(), "",
+                       damage + ", and the run file of " + spec.name() +
+                           " is missing: it cannot be made again from the run files");
+    const std::string mismatch = run_identity_mismatch(*found, spec, record.name, record.job_json);
+    if (!mismatch.empty()) throw StoreError(layout.run_file(spec), "", mismatch);
+    const int generations = done[static_cast<std::size_t>(found - headers.begin())];
+    record.runs.push_back(
+        {spec, ExperimentLayout::run_file_name(spec),
+         generations >= record.generations ? RunStatus::finished : RunStatus::stopped,
+         generations});
+  }
+  return record;
 }
 
 // Fans the driver's events out to the store first (so nothing is printed that is not stored),
@@ -285,7 +390,7 @@ DirectoryLock::DirectoryLock(const std::filesystem::path& lock_file) {
     ::close(fd_);
     fd_ = -1;
     throw std::runtime_error(lock_file.parent_path().string() +
-                             " is being written by another benthic process (it holds " +
+                             " is in use: another benthic process is writing it (it holds " +
                              lock_file.string() + "); wait for it to end or stop it first");
   }
 }
@@ -309,14 +414,15 @@ ExperimentStore ExperimentStore::create(const std::filesystem::path& directory,
                                         const JobParams& job, const h5::Provenance& provenance,
                                         bool force) {
   ExperimentLayout layout{directory};
+  // The lock first: a directory another process is writing is in use, whatever it holds.
+  std::filesystem::create_directories(directory);
+  DirectoryLock lock(layout.lock_file());
   if (std::filesystem::exists(layout.experiment_file()) && !force)
     throw std::runtime_error(directory.string() +
                              " already holds an experiment (experiment.h5): continue it with "
                              "`benthic resume " +
                              directory.string() +
                              "`, or start it over with --force (deleting its results)");
-  std::filesystem::create_directories(directory);
-  DirectoryLock lock(layout.lock_file());
   for (const char* name : {"experiment.h5", "status.json", "runs", "checkpoints", "trajectories"})
     std::filesystem::remove_all(directory / name);
 
@@ -349,7 +455,16 @@ ResumedExperiment ExperimentStore::resume(const std::filesystem::path& directory
                              "run JOB.toml --out " +
                              directory.string() + "`");
   DirectoryLock lock(layout.lock_file());
-  ExperimentRecord record = read_experiment_file(layout.experiment_file());
+  std::vector<std::string> notes;
+  ExperimentRecord record;
+  try {
+    record = read_experiment_file(layout.experiment_file());
+  } catch (const StoreError& e) {
+    // Derived from the run files, and rewritten whole after every generation: made again.
+    record = record_from_run_files(layout, e.what());
+    notes.push_back(layout.experiment_file().string() + " was damaged (" + e.problem() +
+                    "); made again from the run files");
+  }
   const std::string stored_source = layout.experiment_file().string() + " (its job)";
   const JobParams stored = job_from_json(record.job_json, stored_source);
   require_current_model_revision(stored, layout.experiment_file().string(),
@@ -357,7 +472,6 @@ ResumedExperiment ExperimentStore::resume(const std::filesystem::path& directory
   const JobParams job =
       overrides.empty() ? stored : parse_job(job_to_toml(stored), stored_source, overrides).params;
 
-  std::vector<std::string> notes;
   const std::vector<std::string> changed = differences_but_generations(stored, job);
   if (!changed.empty())
     throw std::runtime_error("cannot resume " + directory.string() +
@@ -397,7 +511,7 @@ ResumedExperiment ExperimentStore::resume(const std::filesystem::path& directory
   }
   std::vector<Run> runs;
   for (ResumePoint& point : points) {
-    Run run = continue_from(layout, std::move(point), job, record.job_json, provenance);
+    Run run = continue_from(layout, std::move(point), job, record.job_json, provenance, notes);
     RunEntry& entry = record.runs.at(run.spec().index);
     entry.generations_done = run.generation();
     entry.status = run.finished() ? RunStatus::finished : RunStatus::running;
@@ -503,12 +617,29 @@ std::string ExperimentStore::summary() const {
 
 bool evolve_and_store(std::vector<Run> runs, const JobParams& job, ExperimentStore& store,
                       std::ostream& out, std::ostream& err) {
-  install_stop_signals();
+  // A first signal stops at the next step of the evaluation in this process (the serial
+  // evaluator drops it: resume does it again) or at the next result of the farm; a second one
+  // ends the process at once, leaving what a kill leaves, which resume continues.
+  set_exit_message(
+      "benthic: second stop signal: exiting at once; every run is checkpointed: "
+      "continue with `benthic resume " +
+      store.layout().directory.string() + "`");
+  install_stop_signals(SecondSignal::exits_now);
+  set_simulation_interrupt(stop_flag());
+  struct PollNoMore {
+    ~PollNoMore() { set_simulation_interrupt(nullptr); }
+  } poll_no_more;
   auto evaluator = make_evaluator(job, stop_requested, err);
   ConsoleProgress progress(out, runs, job.evo.evolution.generations);
   StoreThenConsole observers(store, progress);
   ExperimentDriver driver(std::move(runs), *evaluator, observers);
-  const bool finished = driver.run(stop_requested);
+  bool finished = false;
+  try {
+    finished = driver.run(stop_requested);
+  } catch (const SimulationInterrupted&) {
+    // In a best genome's trajectory (ExperimentStore::generation_scored): that generation has no
+    // checkpoint yet, so resume scores it again, as after a kill at that instant.
+  }
   store.close(finished);
   return finished;
 }

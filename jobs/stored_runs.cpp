@@ -4,13 +4,16 @@
 #include <charconv>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
+#include "io/experiment_file.hpp"
 #include "io/job_file.hpp"
 #include "io/key_suggest.hpp"
 #include "io/model_revision_check.hpp"
 #include "io/run_file.hpp"
+#include "io/store_error.hpp"
 
 namespace benthic {
 namespace {
@@ -82,7 +85,41 @@ std::vector<fs::path> expand_run_inputs(const std::vector<fs::path>& inputs) {
   return files;
 }
 
+namespace {
+
+// In an experiment directory, each run file must be the run experiment.h5 lists under its name,
+// and every run it lists must have its file: a run file copied over another's is never read as
+// that run (docs/bad-input.md). `records` caches each directory's experiment file.
+void check_identity(const fs::path& file, const RunFileHeader& header,
+                    std::map<fs::path, std::optional<ExperimentRecord>>& records) {
+  if (file.parent_path().filename() != "runs") return;
+  const fs::path directory = file.parent_path().parent_path();
+  auto [found, inserted] = records.try_emplace(directory);
+  if (inserted && fs::exists(directory / "experiment.h5")) {
+    found->second = read_experiment_file(directory / "experiment.h5");
+    for (const RunEntry& entry : found->second->runs)
+      if (!fs::exists(directory / entry.file))
+        throw StoreError(directory / entry.file, "",
+                         "missing: experiment.h5 lists it for run " + entry.spec.name());
+  }
+  if (!found->second) return;
+  const ExperimentRecord& record = *found->second;
+  const std::string name = "runs/" + file.filename().string();
+  const auto entry = std::find_if(record.runs.begin(), record.runs.end(),
+                                  [&](const RunEntry& e) { return e.file == name; });
+  if (entry == record.runs.end())
+    throw StoreError(file, "",
+                     "is not a run of the experiment (experiment.h5 lists no " + name +
+                         "); move it out of " + directory.string());
+  const std::string mismatch =
+      run_identity_mismatch(header, entry->spec, record.name, record.job_json);
+  if (!mismatch.empty()) throw StoreError(file, "", mismatch + "; put the run's own file back");
+}
+
+}  // namespace
+
 std::vector<StoredRun> load_stored_runs(const std::vector<fs::path>& inputs) {
+  std::map<fs::path, std::optional<ExperimentRecord>> records;
   std::vector<StoredRun> all;
   for (const fs::path& input : inputs) {
     std::vector<StoredRun> of_input;
@@ -90,6 +127,7 @@ std::vector<StoredRun> load_stored_runs(const std::vector<fs::path>& inputs) {
       const RunFile run =
           RunFile::open(MirroredRunFile(file).readable_copy(), h5::Access::read_only);
       const RunFileHeader header = run.header();
+      check_identity(file, header, records);
       StoredRun r;
       r.file = file;
       r.input = input;

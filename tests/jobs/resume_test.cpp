@@ -20,6 +20,7 @@
 #include "io/h5/file.hpp"
 #include "io/job_file.hpp"
 #include "io/store_testing.hpp"
+#include "jobs/experiment_store.hpp"
 
 namespace benthic {
 namespace {
@@ -294,6 +295,173 @@ TEST_F(Resume, AJobStoppedBySigtermSaysHowToResumeAndResumesToTheSame) {
   EXPECT_THAT(info.output, HasSubstr("stopped"));
   const Outcome resumed = resume();
   ASSERT_EQ(resumed.status, 0) << resumed.output;
+  EXPECT_EQ(differences(reference_dir(), dir()), "");
+}
+
+// One evaluation of seconds (dt = 1e-5: a seed living 41.7 time units takes 4.2 M steps, 5 s
+// here). A serial run checked the stop signals only between evaluations, so SIGTERM took effect
+// when the evaluation ended; it now does at the next step, the evaluation being dropped and done
+// again by resume, whose files are those of an uninterrupted job.
+constexpr const char* kLongJob = R"(preset = "paper"
+[experiment]
+name = "long"
+conditions = ["survival"]
+runs_per_condition = 1
+[evolution]
+population = 4
+generations = 1
+[world]
+dt = 1e-5
+[output]
+trajectory_every = 0
+)";
+
+TEST(Stop, SigtermStopsALongEvaluationWithinASecondAndResumeRedoesItToTheSame) {
+  test::TempDirectory here;
+  const fs::path job = here / "long.toml";
+  std::ofstream(job) << kLongJob;
+  const Outcome whole =
+      run({"run", job.string(), "--out", (here / "whole").string()}, here / "whole.log");
+  ASSERT_EQ(whole.status, 0) << whole.output;
+
+  const fs::path dir = here / "stopped";
+  const pid_t pid = spawn({"run", job.string(), "--out", dir.string()}, here / "run.log");
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(dir / "status.json") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  // Inside the second evaluation (0.6 s to 4.7 s after set-up here).
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  const auto signalled = std::chrono::steady_clock::now();
+  kill(pid, SIGTERM);
+  const Outcome stopped = finish(pid, here / "run.log");
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - signalled).count();
+  RecordProperty("seconds_to_stop", std::to_string(seconds));
+  EXPECT_LT(seconds, 1.0) << "SIGTERM took effect after " << seconds << " s";
+  EXPECT_EQ(stopped.status, 1) << stopped.output;
+  EXPECT_THAT(stopped.output, AllOf(HasSubstr("stopped by signal 15"),
+                                    HasSubstr("benthic resume " + dir.string())));
+  const Outcome resumed = run({"resume", dir.string()}, here / "resume.log");
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  EXPECT_EQ(differences(here / "whole", dir), "");
+}
+
+// A second `run` into a directory a running job holds was told to use `benthic resume`.
+TEST_F(Resume, RunIntoADirectoryAnotherProcessIsWritingSaysItIsInUse) {
+  fs::copy(reference_dir(), dir(), fs::copy_options::recursive);
+  const DirectoryLock held(dir() / ".benthic.lock");
+  const pid_t pid = spawn({"run", job().string(), "--out", dir().string()}, log("run"));
+  const Outcome refused = finish(pid, log("run"));
+  EXPECT_EQ(refused.status, 1);
+  EXPECT_THAT(refused.output, AllOf(HasSubstr("in use"), Not(HasSubstr("benthic resume"))));
+}
+
+// runs/survival-1.h5 copied over runs/nm0-1.h5: info showed survival-1's numbers under nm0-1,
+// compare counted survival-1 twice, resume said the experiment was finished, all with status 0.
+TEST_F(Resume, ARunFileOfAnotherRunIsRefusedByInfoCompareAndResumeChangingNothing) {
+  fs::copy(reference_dir(), dir(), fs::copy_options::recursive);
+  fs::copy_file(dir() / "runs" / "survival-1.h5", dir() / "runs" / "nm0-1.h5",
+                fs::copy_options::overwrite_existing);
+  const fs::path before = here_ / "before";
+  fs::copy(dir(), before, fs::copy_options::recursive);
+  const std::string belongs = "runs/nm0-1.h5: belongs to run survival-1";
+  for (const std::vector<std::string>& command :
+       {std::vector<std::string>{"info", dir().string()},
+        {"info", "--json", dir().string()},
+        {"compare", dir().string()},
+        {"replay", (dir() / "runs" / "nm0-1.h5").string(), "--out", (here_ / "x.h5").string()},
+        {"resume", dir().string(), "--set", "evolution.generations=6"}}) {
+    const Outcome o = run(command, log(command[0]));
+    EXPECT_EQ(o.status, 1) << command[0] << ": " << o.output;
+    EXPECT_THAT(o.output, HasSubstr(belongs)) << command[0];
+  }
+  EXPECT_EQ(differences(before, dir()), "");
+}
+
+// A finished run file without one dataset of individuals/ or archive/ passed info, compare and
+// resume; only replay noticed, and `resume --set evolution.generations=N` extended the other
+// runs, failing late. Every reader now checks every table: info and compare refuse the file,
+// resume says so before changing anything and does that run again (as for any damaged file).
+TEST_F(Resume, AMissingDatasetIsFoundByEveryReaderFirst) {
+  for (const char* dataset : {"individuals/beta", "archive/genome"}) {
+    fs::remove_all(dir());
+    fs::copy(reference_dir(), dir(), fs::copy_options::recursive);
+    {
+      const h5::File file = h5::File::open(dir() / "runs" / "nm0-1.h5", h5::Access::read_write);
+      const std::string path(dataset);
+      file.open_group(path.substr(0, path.find('/'))).remove(path.substr(path.find('/') + 1));
+    }
+    const std::string missing = "runs/nm0-1.h5: /" + std::string(dataset) + ": missing";
+    for (const std::vector<std::string>& command :
+         {std::vector<std::string>{"info", dir().string()}, {"compare", dir().string()}}) {
+      const Outcome o = run(command, log(command[0]));
+      EXPECT_EQ(o.status, 1) << dataset << ", " << command[0] << ": " << o.output;
+      EXPECT_THAT(o.output, HasSubstr(missing)) << command[0];
+    }
+    const Outcome resumed = resume();
+    EXPECT_EQ(resumed.status, 0) << resumed.output;
+    EXPECT_THAT(resumed.output,
+                AllOf(HasSubstr("run nm0-1 starts over from generation 0"), HasSubstr(missing)));
+    EXPECT_EQ(differences(reference_dir(), dir()), "") << dataset;
+  }
+}
+
+// info exited 0 and called every run healthy with the newest checkpoint truncated, a byte
+// flipped or a dataset deleted, although resume would fall back to an older one.
+TEST_F(Resume, InfoChecksTheCheckpointsAndSaysWhichOneResumeWouldUse) {
+  const fs::path newest = fs::path("checkpoints") / "nm0-1" / "gen-00004.ckpt.h5";
+  const std::vector<std::function<void(const fs::path&)>> damages{
+      [](const fs::path& f) { fs::resize_file(f, fs::file_size(f) / 2); },
+      [](const fs::path& f) { test::flip_byte(f, fs::file_size(f) - 100); },
+      [](const fs::path& f) {
+        const h5::File file = h5::File::open(f, h5::Access::read_write);
+        file.remove(file.members().front());
+      }};
+  for (std::size_t i = 0; i < damages.size(); ++i) {
+    fs::remove_all(dir());
+    fs::copy(reference_dir(), dir(), fs::copy_options::recursive);
+    const Outcome healthy = run({"info", dir().string()}, log("info"));
+    EXPECT_EQ(healthy.status, 0) << healthy.output;
+    EXPECT_THAT(healthy.output, HasSubstr("resume continues from " + (dir() / newest).string() +
+                                          " (generation 4)"));
+    damages[i](dir() / newest);
+    const Outcome info = run({"info", dir().string()}, log("info"));
+    EXPECT_EQ(info.status, 1) << i << ": " << info.output;
+    EXPECT_THAT(
+        info.output,
+        AllOf(HasSubstr("DAMAGED checkpoint: checkpoint skipped: " + (dir() / newest).string()),
+              HasSubstr("resume continues from " +
+                        (dir() / "checkpoints" / "nm0-1" / "gen-00003.ckpt.h5").string())))
+        << i;
+    const Outcome json = run({"info", "--json", dir().string()}, log("json"));
+    EXPECT_EQ(json.status, 1) << i;
+    EXPECT_THAT(json.output, HasSubstr("\"checkpoint_problems\": [\n        \"checkpoint skipped"))
+        << i;
+  }
+}
+
+// A damaged trajectory (replay makes it again) or a damaged experiment.h5 attribute made resume
+// refuse the whole experiment with no remedy. Both are derived from the run files: made again,
+// and the directory ends as an uninterrupted job leaves it.
+TEST_F(Resume, ADamagedTrajectoryOrExperimentFileIsMadeAgainFromTheRunFiles) {
+  fs::copy(reference_dir(), dir(), fs::copy_options::recursive);
+  const fs::path trajectory = dir() / "trajectories" / "nm0-1" / "gen-00002.h5";
+  fs::resize_file(trajectory, fs::file_size(trajectory) / 2);
+  {
+    const h5::File file = h5::File::open(dir() / "experiment.h5", h5::Access::read_write);
+    ASSERT_GE(H5Adelete(file.id(), "generations"), 0);
+  }
+  const Outcome info = run({"info", dir().string()}, log("info"));
+  EXPECT_EQ(info.status, 1);
+  EXPECT_THAT(info.output, HasSubstr("`benthic resume " + dir().string() + "` makes it again"));
+  const Outcome resumed = resume();
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  EXPECT_THAT(resumed.output,
+              AllOf(HasSubstr((dir() / "experiment.h5").string() +
+                              " was damaged (attribute 'generations' is missing"),
+                    HasSubstr("made again from the run files"),
+                    HasSubstr("trajectory " + trajectory.string() + " was damaged"),
+                    HasSubstr("recorded again from " + (dir() / "runs" / "nm0-1.h5").string())));
   EXPECT_EQ(differences(reference_dir(), dir()), "");
 }
 

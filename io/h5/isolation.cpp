@@ -1,0 +1,97 @@
+#include "io/h5/isolation.hpp"
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <string>
+
+#include "io/store_error.hpp"
+
+namespace benthic::h5 {
+
+void survive_reading(const std::filesystem::path& file, const std::function<void()>& read,
+                     double seconds) {
+  if (seconds <= 0) {
+    std::error_code error;
+    const std::uintmax_t size = std::filesystem::file_size(file, error);
+    seconds = 60 + (error ? 0.0 : static_cast<double>(size) / 5e6);
+  }
+  int ends[2];
+  if (::pipe(ends) != 0) {
+    read();  // no pipe, no child: read here as before
+    return;
+  }
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(ends[0]);
+    ::close(ends[1]);
+    read();
+    return;
+  }
+  if (pid == 0) {
+    // The child holds no descriptor of the parent's but the pipe: not the experiment
+    // directory's lock above all (flock: held while any copy is open, so a resume started
+    // right after the parent was killed would find the directory in use). It dies with the
+    // parent.
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    const int keep = ends[1];
+    if (keep > 3) ::close_range(3, static_cast<unsigned>(keep) - 1, 0);
+    ::close_range(static_cast<unsigned>(keep) + 1, ~0u, 0);
+    // A crash ends the child as the signal does, whatever handlers the parent has.
+    for (const int signal : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::signal(signal, SIG_DFL);
+    char outcome = 'r';
+    try {
+      read();
+    } catch (...) {
+      outcome = 't';
+    }
+    const ssize_t written = ::write(ends[1], &outcome, 1);
+    (void)written;
+    ::_exit(0);
+  }
+  ::close(ends[1]);
+  // The child's one byte says it finished; end of file without it, that it died.
+  char outcome = 0;
+  bool finished = false, timed_out = false;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  for (;;) {
+    const double left =
+        std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+    if (left <= 0) {
+      timed_out = true;
+      break;
+    }
+    pollfd wait{ends[0], POLLIN, 0};
+    const int ready = ::poll(&wait, 1, static_cast<int>(left * 1000) + 1);
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready <= 0) continue;
+    const ssize_t n = ::read(ends[0], &outcome, 1);
+    if (n < 0 && errno == EINTR) continue;
+    finished = n == 1;
+    break;
+  }
+  ::close(ends[0]);
+  if (timed_out) ::kill(pid, SIGKILL);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (finished) return;
+  if (timed_out)
+    throw StoreError(file, "",
+                     "damaged HDF5 file: the HDF5 library did not finish reading it in " +
+                         std::to_string(static_cast<int>(seconds)) + " s");
+  const std::string how = WIFSIGNALED(status)
+                              ? std::string(strsignal(WTERMSIG(status)))
+                              : "exit status " + std::to_string(WEXITSTATUS(status));
+  throw StoreError(file, "",
+                   "damaged HDF5 file: reading it crashed the HDF5 library (" + how +
+                       ", in a child process that only read it)");
+}
+
+}  // namespace benthic::h5

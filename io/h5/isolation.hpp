@@ -1,0 +1,25 @@
+// Reading a damaged HDF5 file can crash the HDF5 library itself: fuzzing (tests/fuzz) found
+// files on which Debian 12's libhdf5 1.10.8 writes out of bounds while iterating dense link
+// storage or reading a variable-length string from the global heap (SIGSEGV, or heap damage
+// that aborts later). Nothing benthic checks first can rule that out, so a reader that takes a
+// file from the user reads it once in a child process: if the child dies, the file is refused
+// with a StoreError, and the process itself never runs the library on it.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+
+namespace benthic::h5 {
+
+// Runs `read` in a forked child process. Returns when the child finished `read` (whether it
+// returned or threw: the caller's own read then gives the same result or the same error);
+// throws StoreError(file, "", "damaged HDF5 file: reading it crashed the HDF5 library (...)")
+// when the child died, or did not finish within `seconds` (then it is killed). The child writes
+// nothing, holds none of the parent's descriptors (a directory lock would outlive the parent), dies
+// with the parent and leaves with _exit. `seconds` 0 (the default): 60 s plus one per 5 MB of the
+// file, far more than a whole file takes to read, and short enough for a user waiting on a file
+// that makes the library loop (fuzzing found a trajectory whose damaged global heap does).
+void survive_reading(const std::filesystem::path& file, const std::function<void()>& read,
+                     double seconds = 0);
+
+}  // namespace benthic::h5
