@@ -9,6 +9,7 @@
 #include "jobs/cli_checks.hpp"
 #include "jobs/commands.hpp"
 #include "jobs/compare.hpp"
+#include "jobs/grouping_arguments.hpp"
 #include "jobs/shell_quote.hpp"
 
 namespace benthic {
@@ -49,13 +50,10 @@ void write_text(const std::filesystem::path& path, const std::string& text) {
 void add_compare_command(CLI::App& app, const Console& console) {
   struct Options {
     std::vector<std::string> inputs;
+    GroupingArguments grouping;
     int generation = -1;
     bool csv = false;
     bool tests_csv = false;
-    bool allow_differences = false;
-    std::vector<std::string> labels;
-    std::vector<std::string> group_by;
-    std::vector<std::string> where;
     std::string plot;
     std::string name;
   };
@@ -95,19 +93,19 @@ void add_compare_command(CLI::App& app, const Console& console) {
                    "the generation of the tests (default: the last one every run reached)")
       ->check(non_negative_number())
       ->type_name("G");
-  command->add_option("--label", o->labels, "name the runs read from DIR (an input) NAME")
+  command->add_option("--label", o->grouping.labels, "name the runs read from DIR (an input) NAME")
       ->type_name("DIR=NAME");
   command
-      ->add_option("--group-by", o->group_by,
+      ->add_option("--group-by", o->grouping.group_by,
                    "group by these job keys instead of (experiment, condition)")
       ->delimiter(',')
       ->type_name("KEY[,KEY]");
   command
-      ->add_option("--where", o->where,
+      ->add_option("--where", o->grouping.where,
                    "only the runs whose KEY has VALUE (repeatable; any key --group-by takes): "
                    "--where condition=nm0")
       ->type_name("KEY=VALUE");
-  command->add_flag("--allow-differences,--force", o->allow_differences,
+  command->add_flag("--allow-differences,--force", o->grouping.allow_differences,
                     "compare even when runs differ in keys that are not grouped by (warned)");
   auto* csv = command->add_flag("--csv", o->csv,
                                 "print one CSV table instead: group, grouping keys, generation, "
@@ -126,17 +124,7 @@ void add_compare_command(CLI::App& app, const Console& console) {
                       "the comparison's name in --plot's file names (default: its groups' labels, "
                       "survival-vs-nm0)");
   command->callback([o, console] {
-    GroupingOptions options;
-    for (const std::string& l : o->labels) {
-      try {
-        options.labels.push_back(parse_label(l));
-      } catch (const std::invalid_argument& e) {
-        throw CLI::ValidationError("--label", e.what());
-      }
-    }
-    options.group_by = o->group_by;
-    options.allow_differences = o->allow_differences;
-    options.where = o->where;
+    const GroupingOptions options = o->grouping.options();
     const std::vector<std::filesystem::path> inputs(o->inputs.begin(), o->inputs.end());
     const Comparison comparison = load_comparison(inputs, options);
     // The Markdown report says them itself; a CSV table cannot.

@@ -17,6 +17,7 @@
 #include "io/run_file.hpp"
 #include "jobs/commands.hpp"
 #include "jobs/compare.hpp"
+#include "jobs/grouping_arguments.hpp"
 #include "jobs/lineage.hpp"
 #include "jobs/shell_quote.hpp"
 #include "jobs/stored_genome.hpp"
@@ -132,14 +133,11 @@ Json best_organism(const Comparison& c, const RunGroup& group, const fs::path& w
 void add_report_command(CLI::App& app, const Console& console) {
   struct Options {
     std::vector<std::string> inputs;
+    GroupingArguments grouping;
     std::string out;
     std::string files;
     std::string title;
     int generation = -1;
-    std::vector<std::string> labels;
-    std::vector<std::string> group_by;
-    std::vector<std::string> where;
-    bool allow_differences = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
@@ -169,24 +167,14 @@ void add_report_command(CLI::App& app, const Console& console) {
                    "directory (default: a temporary one, removed)")
       ->type_name("DIR");
   command->add_option("--generation", o->generation, "the generation of the tests");
-  command->add_option("--label", o->labels, "as for compare")->type_name("DIR=NAME");
-  command->add_option("--group-by", o->group_by, "as for compare")
+  command->add_option("--label", o->grouping.labels, "as for compare")->type_name("DIR=NAME");
+  command->add_option("--group-by", o->grouping.group_by, "as for compare")
       ->delimiter(',')
       ->type_name("KEY[,KEY]");
-  command->add_option("--where", o->where, "as for compare")->type_name("KEY=VALUE");
-  command->add_flag("--allow-differences", o->allow_differences, "as for compare");
+  command->add_option("--where", o->grouping.where, "as for compare")->type_name("KEY=VALUE");
+  command->add_flag("--allow-differences", o->grouping.allow_differences, "as for compare");
   command->callback([o, console] {
-    GroupingOptions options;
-    for (const std::string& l : o->labels) {
-      try {
-        options.labels.push_back(parse_label(l));
-      } catch (const std::invalid_argument& e) {
-        throw CLI::ValidationError("--label", e.what());
-      }
-    }
-    options.group_by = o->group_by;
-    options.allow_differences = o->allow_differences;
-    options.where = o->where;
+    const GroupingOptions options = o->grouping.options();
     const std::vector<fs::path> inputs(o->inputs.begin(), o->inputs.end());
     const Comparison c = load_comparison(inputs, options);
 

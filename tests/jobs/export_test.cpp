@@ -21,16 +21,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string capture(const std::string& command, int& status) {
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-  std::string out;
-  std::array<char, 512> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe.get())) out += buffer.data();
-  status = pclose(pipe.release());
-  return out;
-}
-
-const std::string kBenthic = BENTHIC_BINARY_DIR "/jobs/benthic";
+using test::capture;
+using test::kBenthic;
 const std::string kReadback =
     "/usr/bin/python3 " BENTHIC_SOURCE_DIR "/tests/jobs/export_readback.py";
 

@@ -17,16 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string capture(const std::string& command, int& status) {
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-  std::string out;
-  std::array<char, 512> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe.get())) out += buffer.data();
-  status = pclose(pipe.release());
-  return out;
-}
-
-const std::string kBenthic = BENTHIC_BINARY_DIR "/jobs/benthic";
+using test::capture;
+using test::kBenthic;
 
 const fs::path& experiment() {
   static const fs::path dir = test::shared_experiment("movie", [](const fs::path& d) {

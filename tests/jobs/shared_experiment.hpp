@@ -9,13 +9,28 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <array>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <memory>
 #include <string>
 #include <system_error>
 
 namespace benthic::test {
+
+inline const std::string kBenthic = BENTHIC_BINARY_DIR "/jobs/benthic";
+
+// What a shell command prints on stdout; `status` is its raw wait status (0 on success).
+inline std::string capture(const std::string& command, int& status) {
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
+  std::string out;
+  std::array<char, 512> buffer{};
+  while (fgets(buffer.data(), buffer.size(), pipe.get())) out += buffer.data();
+  status = pclose(pipe.release());
+  return out;
+}
 
 inline std::filesystem::path shared_experiment(
     const std::string& name, const std::function<void(const std::filesystem::path&)>& make) {
