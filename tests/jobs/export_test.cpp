@@ -28,16 +28,11 @@ const std::string kReadback =
 
 const fs::path& experiment() {
   static const fs::path dir = test::shared_experiment("export", [](const fs::path& d) {
-    std::ofstream(d / "tiny.toml")
-        << "preset = \"paper\"\n[experiment]\nname = \"tiny\"\n"
-           "conditions = [\"survival\", \"nm0\", \"nm1\"]\nruns_per_condition = 2\n"
-           "[evolution]\npopulation = 8\ngenerations = 3\n"
-           "[novelty]\nk = 4\n[world]\nduration = 20.0\nmax_cells = 30\n";
-    int status = 0;
-    const std::string out = capture(kBenthic + " run " + (d / "tiny.toml").string() + " --out " +
-                                        (d / "out").string() + " 2>&1",
-                                    status);
-    EXPECT_EQ(status, 0) << out;
+    test::run_job(d,
+                  "preset = \"paper\"\n[experiment]\nname = \"tiny\"\n"
+                  "conditions = [\"survival\", \"nm0\", \"nm1\"]\nruns_per_condition = 2\n"
+                  "[evolution]\npopulation = 8\ngenerations = 3\n"
+                  "[novelty]\nk = 4\n[world]\nduration = 20.0\nmax_cells = 30\n");
   });
   return dir;
 }

@@ -22,16 +22,12 @@ using test::kBenthic;
 
 const fs::path& experiment() {
   static const fs::path dir = test::shared_experiment("movie", [](const fs::path& d) {
-    std::ofstream(d / "tiny.toml") << "preset = \"paper\"\n[experiment]\nname = \"tiny\"\n"
-                                      "conditions = [\"survival\"]\nruns_per_condition = 1\n"
-                                      "[evolution]\npopulation = 8\ngenerations = 3\n"
-                                      "[world]\nduration = 20.0\nmax_cells = 40\n"
-                                      "[output]\ntrajectory_every = 0\nframe_interval = 300\n";
-    int status = 0;
-    const std::string out = capture(kBenthic + " run " + (d / "tiny.toml").string() + " --out " +
-                                        (d / "out").string() + " 2>&1",
-                                    status);
-    EXPECT_EQ(status, 0) << out;
+    test::run_job(d,
+                  "preset = \"paper\"\n[experiment]\nname = \"tiny\"\n"
+                  "conditions = [\"survival\"]\nruns_per_condition = 1\n"
+                  "[evolution]\npopulation = 8\ngenerations = 3\n"
+                  "[world]\nduration = 20.0\nmax_cells = 40\n"
+                  "[output]\ntrajectory_every = 0\nframe_interval = 300\n");
   });
   return dir;
 }

@@ -26,20 +26,17 @@ using test::kBenthic;
 
 const fs::path& experiment() {
   static const fs::path dir = test::shared_experiment("report", [](const fs::path& d) {
-    std::ofstream(d / "tiny.toml")
-        << "preset = \"paper\"\n[experiment]\nname = \"tiny\"\n"
-           "conditions = [\"survival\", \"nm0\"]\nruns_per_condition = 2\n"
-           "[evolution]\npopulation = 8\ngenerations = 3\n"
-           "[novelty]\nk = 4\n[world]\nduration = 30.0\nmax_cells = 30\n"
-           "[output]\ntrajectory_every = 0\nframe_interval = 300\n";
+    test::run_job(d,
+                  "preset = \"paper\"\n[experiment]\nname = \"tiny\"\n"
+                  "conditions = [\"survival\", \"nm0\"]\nruns_per_condition = 2\n"
+                  "[evolution]\npopulation = 8\ngenerations = 3\n"
+                  "[novelty]\nk = 4\n[world]\nduration = 30.0\nmax_cells = 30\n"
+                  "[output]\ntrajectory_every = 0\nframe_interval = 300\n");
     int status = 0;
-    std::string out = capture(kBenthic + " run " + (d / "tiny.toml").string() + " --out " +
-                                  (d / "out").string() + " 2>&1",
-                              status);
-    EXPECT_EQ(status, 0) << out;
-    out = capture(kBenthic + " report " + (d / "out").string() + " --out " +
-                      (d / "report.html").string() + " --files " + (d / "files").string() + " 2>&1",
-                  status);
+    const std::string out =
+        capture(kBenthic + " report " + (d / "out").string() + " --out " +
+                    (d / "report.html").string() + " --files " + (d / "files").string() + " 2>&1",
+                status);
     EXPECT_EQ(status, 0) << out;
   });
   return dir;

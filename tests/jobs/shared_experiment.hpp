@@ -6,6 +6,7 @@
 #pragma once
 
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <sys/file.h>
 #include <unistd.h>
 
@@ -64,6 +65,17 @@ inline std::filesystem::path shared_experiment(
       fs::remove_all(entry.path(), error);
   }
   return dir;
+}
+
+// Writes `job_toml` to DIR/tiny.toml and runs `benthic run` on it into DIR/out, failing the test
+// when it does not succeed: the usual body of a shared experiment.
+inline void run_job(const std::filesystem::path& dir, const std::string& job_toml) {
+  std::ofstream(dir / "tiny.toml") << job_toml;
+  int status = 0;
+  const std::string out = capture(kBenthic + " run " + (dir / "tiny.toml").string() + " --out " +
+                                      (dir / "out").string() + " 2>&1",
+                                  status);
+  if (status != 0) ADD_FAILURE() << out;
 }
 
 }  // namespace benthic::test
