@@ -31,6 +31,7 @@
 #include "jobs/cli_checks.hpp"
 #include "jobs/commands.hpp"
 #include "jobs/evaluator_factory.hpp"
+#include "jobs/stored_genome.hpp"
 
 namespace benthic {
 namespace {
@@ -53,83 +54,13 @@ struct ReplayArguments {
 };
 
 // The genome a replay is of, as the run file stored it.
-struct Chosen {
-  RunFileHeader header;
-  JobParams job;
-  int generation = 0;
-  Individual individual;
-  bool best = false;
-};
+using Chosen = StoredGenome;
 
-// "1-6, 9, 12-14": the ids of a population, sorted, runs of consecutive ids collapsed.
-std::string id_ranges(const std::vector<Individual>& population) {
-  std::vector<std::uint64_t> ids;
-  for (const Individual& ind : population) ids.push_back(value_of(ind.id));
-  std::sort(ids.begin(), ids.end());
-  std::string text;
-  for (std::size_t i = 0; i < ids.size();) {
-    std::size_t j = i;
-    while (j + 1 < ids.size() && ids[j + 1] == ids[j] + 1) ++j;
-    text += (text.empty() ? "" : ", ") + std::to_string(ids[i]);
-    if (j > i) text += "-" + std::to_string(ids[j]);
-    i = j + 1;
-  }
-  return text;
-}
-
+// As `genome` and `lineage` choose it, from a run of this program's model revision only.
 Chosen choose_genome(const ReplayArguments& args) {
-  // A running job's run file is read through the copy that is whole right now.
-  const RunFile file =
-      RunFile::open(MirroredRunFile(args.run_file).readable_copy(), h5::Access::read_only);
-  Chosen chosen;
-  chosen.header = file.header();
-  // In an experiment directory (DIR/runs/NAME.h5), the file must be the run experiment.h5 lists.
-  const std::filesystem::path path(args.run_file);
-  const std::filesystem::path experiment = path.parent_path().parent_path() / "experiment.h5";
-  if (path.parent_path().filename() == "runs" && std::filesystem::exists(experiment)) {
-    const ExperimentRecord record = read_experiment_file(experiment);
-    const std::string name = "runs/" + path.filename().string();
-    for (const RunEntry& entry : record.runs)
-      if (entry.file == name) {
-        const std::string mismatch =
-            run_identity_mismatch(chosen.header, entry.spec, record.name, record.job_json);
-        if (!mismatch.empty())
-          throw StoreError(path, "", mismatch + "; put the run's own file back");
-      }
-  }
-  chosen.job = job_from_json(chosen.header.job_json, args.run_file + " (its job)");
+  Chosen chosen = choose_stored_genome(args.run_file, args.generation, args.genome);
   require_current_model_revision(chosen.job, args.run_file,
                                  chosen.header.provenance.program_version, "replaying it");
-  const std::string run = "run " + chosen.header.spec.name() + " (" + args.run_file + ")";
-  const int done = file.generations_done();
-  if (done == 0) throw std::runtime_error(run + " holds no generation yet");
-  chosen.generation = args.generation < 0 ? done - 1 : args.generation;
-  if (chosen.generation >= done)
-    throw std::runtime_error(run + " has no generation " + std::to_string(chosen.generation) +
-                             ": it holds generations 0.." + std::to_string(done - 1));
-  const std::vector<Individual> population = file.generation(chosen.generation);
-  if (population.empty())
-    throw std::runtime_error(run + ": generation " + std::to_string(chosen.generation) +
-                             " is empty");
-  std::vector<Individual>::const_iterator found;
-  if (args.genome == kBest) {
-    // The first of the best survivals, as the run's own trajectories choose: the same individual
-    // whatever order the evaluations arrived in.
-    found = std::max_element(population.begin(), population.end(),
-                             [](const Individual& a, const Individual& b) {
-                               return a.evaluation.survival < b.evaluation.survival;
-                             });
-    chosen.best = true;
-  } else {
-    const GenomeId id{std::stoull(args.genome)};
-    found = std::find_if(population.begin(), population.end(),
-                         [id](const Individual& ind) { return ind.id == id; });
-    if (found == population.end())
-      throw std::runtime_error(run + ": generation " + std::to_string(chosen.generation) +
-                               " has no genome " + args.genome + "; its genome ids are " +
-                               id_ranges(population));
-  }
-  chosen.individual = *found;
   return chosen;
 }
 
