@@ -13,11 +13,10 @@ namespace benthic {
 namespace {
 
 Evaluation evaluate_one_draw(const WorldParams& world, const Genome& genome, Descriptor descriptor,
-                             const EvaluationGuards& guards) {
+                             const EvaluationBudget& budget) {
   Evaluation e;
   try {
-    const SimulationResult r =
-        simulate(world, genome, nullptr, {guards.max_steps, guards.wall_seconds});
+    const SimulationResult r = simulate(world, genome, nullptr, budget);
     e.seconds = r.wall_seconds;
     e.descriptor = descriptor_values(r.descriptors, descriptor);
     if (r.failed) {
@@ -45,21 +44,21 @@ Evaluation evaluate_one_draw(const WorldParams& world, const Genome& genome, Des
 }  // namespace
 
 Evaluation evaluate_genome(const WorldParams& world, const Genome& genome, Descriptor descriptor,
-                           const EvaluationGuards& guards) {
-  const int draws = world.world.noise_draws;
-  if (draws <= 1) return evaluate_one_draw(world, genome, descriptor, guards);
+                           const EvaluationBudget& budget) {
+  const int draws = world.simulation.noise_draws;
+  if (draws <= 1) return evaluate_one_draw(world, genome, descriptor, budget);
   // The median over noise draws (world.noise_draws): any failed draw fails the evaluation.
   std::vector<Evaluation> results;
   double seconds = 0;
   for (int k = 0; k < draws; ++k) {
     WorldParams draw = world;
-    draw.world.noise_seed = world.world.noise_seed + k;
-    results.push_back(evaluate_one_draw(draw, genome, descriptor, guards));
+    draw.simulation.noise_seed = world.simulation.noise_seed + k;
+    results.push_back(evaluate_one_draw(draw, genome, descriptor, budget));
     seconds += results.back().seconds;
     if (results.back().failed) {
       Evaluation failed = std::move(results.back());
       failed.failure_reason =
-          "noise draw " + std::to_string(draw.world.noise_seed) + ": " + failed.failure_reason;
+          "noise draw " + std::to_string(draw.simulation.noise_seed) + ": " + failed.failure_reason;
       failed.seconds = seconds;
       return failed;
     }
@@ -81,7 +80,7 @@ std::optional<EvaluationOutcome> SerialEvaluator::next_result() {
   EvaluationTask task = std::move(queue_.front());
   queue_.pop_front();
   return EvaluationOutcome{task.run, task.genome_id,
-                           evaluate_genome(world_, task.genome, task.descriptor, guards_)};
+                           evaluate_genome(world_, task.genome, task.descriptor, budget_)};
 }
 
 }  // namespace benthic

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "engine/core/world_params.hpp"
+#include "engine/world/evaluation_budget.hpp"
 #include "evo/condition.hpp"
 #include "evo/individual.hpp"
 
@@ -26,12 +27,6 @@ struct EvaluationOutcome {
   Evaluation evaluation;
 };
 
-// Budgets of one evaluation; an evaluation over budget is a failed evaluation.
-struct EvaluationGuards {
-  int max_steps = 0;          // 0: the steps implied by the duration
-  double wall_seconds = 0.0;  // 0: none
-};
-
 class Evaluator {
  public:
   virtual ~Evaluator() = default;
@@ -48,20 +43,20 @@ class Evaluator {
 // median draw (the lower middle one for even K), failed if any draw fails. A pure function of its
 // arguments, but for `seconds`.
 Evaluation evaluate_genome(const WorldParams& world, const Genome& genome, Descriptor descriptor,
-                           const EvaluationGuards& guards);
+                           const EvaluationBudget& budget);
 
 // Evaluates each task in this process, first in first out, when its result is asked for.
 class SerialEvaluator final : public Evaluator {
  public:
-  SerialEvaluator(const WorldParams& world, const EvaluationGuards& guards)
-      : world_(world), guards_(guards) {}
+  SerialEvaluator(const WorldParams& world, const EvaluationBudget& budget)
+      : world_(world), budget_(budget) {}
   void submit(EvaluationTask task) override { queue_.push_back(std::move(task)); }
   std::optional<EvaluationOutcome> next_result() override;
   std::size_t in_flight() const override { return queue_.size(); }
 
  private:
   WorldParams world_;
-  EvaluationGuards guards_;
+  EvaluationBudget budget_;
   std::deque<EvaluationTask> queue_;
 };
 

@@ -9,6 +9,7 @@
 
 #include "engine/core/model_revision.hpp"
 #include "engine/core/world_params.hpp"
+#include "engine/world/evaluation_budget.hpp"
 #include "evo/evo_params.hpp"
 
 namespace benthic {
@@ -52,28 +53,6 @@ struct OutputParams {
   }
 };
 
-// [guards]: budgets of one evaluation; an evaluation over budget is recorded as failed.
-struct GuardParams {
-  int max_steps = 0;  // 0: the steps implied by world.duration / world.dt
-  // A safety net against a runaway evaluation, not a limit of the model: an evaluation is
-  // already bounded by world.duration and world.max_cells (about 3 minutes at most on one core
-  // of the machine in docs/benchmarks.md). An evaluation stopped by it depends on the machine and
-  // its load, so the default is generous (600 s failed evaluations on a loaded node); 0 turns it
-  // off, for results that depend on nothing but the job.
-  double wall_seconds = 3600.0;
-
-  template <class V>
-  void visit(V& v) {
-    v(ParamInfo{"max_steps", "step budget of one evaluation (0: duration / dt)", "steps", 0, 2e9},
-      max_steps);
-    v(ParamInfo{"wall_seconds",
-                "wall-clock budget of one evaluation (0: none); an evaluation over it depends on "
-                "the machine's load",
-                "s", 0, 1e7},
-      wall_seconds);
-  }
-};
-
 struct JobParams {
   Preset preset = Preset::paper;
   // The model revision the job's results were computed with (engine/core/model_revision.hpp):
@@ -84,7 +63,7 @@ struct JobParams {
   EvoParams evo;
   ExperimentParams experiment;
   OutputParams output;
-  GuardParams guards;
+  EvaluationBudget guards;  // [guards]
 
   // The preset key is handled by the job-file reader (it selects the defaults), not visited.
   template <class V>

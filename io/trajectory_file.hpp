@@ -103,6 +103,6 @@ void replace_trajectory_job(const std::filesystem::path& path, const std::string
 // Simulates `genome` in `world` recording every `interval` steps into `path` and its XDMF.
 SimulationResult record_trajectory(const std::filesystem::path& path, const WorldParams& world,
                                    const Genome& genome, int interval, const TrajectoryInfo& info,
-                                   const SimulationBudget& budget = {});
+                                   const EvaluationBudget& budget = {});
 
 }  // namespace benthic

@@ -175,10 +175,9 @@ std::vector<std::string> draw_pictures(const ReplayArguments& args) {
 Replay replay(const ReplayArguments& args, const Chosen& chosen) {
   const JobParams& job = chosen.job;
   const Individual& ind = chosen.individual;
-  const EvaluationGuards guards = guards_of(job);
   Replay r;
   r.descriptor = Run(chosen.header.spec, job.evo, RunState{}).descriptor();
-  r.evaluation = evaluate_genome(job.world, ind.genome, r.descriptor, guards);
+  r.evaluation = evaluate_genome(job.world, ind.genome, r.descriptor, job.guards);
 
   TrajectoryInfo info;
   info.job_json = chosen.header.job_json;
@@ -192,7 +191,7 @@ Replay replay(const ReplayArguments& args, const Chosen& chosen) {
   info.survival = ind.evaluation.survival;
   info.program_version = BENTHIC_VERSION;
   r.traced = record_trajectory(args.out, job.world, ind.genome, job.output.frame_interval, info,
-                               {guards.max_steps, guards.wall_seconds});
+                               job.guards);
   r.frames = h5::read_attribute<std::int32_t>(
       h5::open_schema(args.out, kTrajectorySchema, kTrajectorySchemaVersion), "frames");
   if (!args.png.empty()) r.pictures = draw_pictures(args);
@@ -219,7 +218,7 @@ Json report_json(const ReplayArguments& args, const Chosen& c, const Replay& r) 
   j["genome_id"] = value_of(c.individual.id);
   j["chosen"] = c.best ? "best" : "id";
   j["preset"] = enum_name(job.preset);
-  j["world_seed"] = job.world.world.seed;
+  j["world_seed"] = job.world.simulation.seed;
   j["descriptor"] = std::string(descriptor_name(r.descriptor));
   j["replayed"] = evaluation_json(r.evaluation);
   j["stored"] = evaluation_json(stored);
@@ -266,7 +265,7 @@ void print_text(std::ostream& out, const ReplayArguments& args, const Chosen& c,
     out << "           (its stored results were reused from genome "
         << value_of(c.individual.result_source) << ", an identical one)\n";
   out << "world      the run's job: " << enum_name(job.preset) << " preset, world seed "
-      << job.world.world.seed << "\n"
+      << job.world.simulation.seed << "\n"
       << "survival   " << fixed(t.survival, 4) << " (stop: " << enum_name(t.stop) << "), "
       << t.steps << " steps\n";
   if (t.failed) out << "failed     " << t.failure << "\n";

@@ -88,7 +88,7 @@ void print_text(std::ostream& out, const SimulateArguments& args, const JobParam
   const Descriptors& d = r.descriptors;
   out << "genome     " << args.genome << "\n"
       << "world      " << (args.job.empty() ? "the preset's defaults" : "job " + args.job) << ", "
-      << enum_name(job.preset) << " preset, world seed " << job.world.world.seed << "\n"
+      << enum_name(job.preset) << " preset, world seed " << job.world.simulation.seed << "\n"
       << "survival   " << fixed(r.survival, 4) << " (stop: " << enum_name(r.stop) << ")\n";
   if (r.failed) out << "failed     " << r.failure << "\n";
   out << "steps      " << r.steps << "\n"
@@ -108,7 +108,7 @@ nlohmann::ordered_json result_json(const SimulateArguments& args, const LoadedGe
   j["job"] = args.job.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(args.job);
   j["overrides"] = args.overrides;
   j["preset"] = enum_name(job.preset);
-  j["world_seed"] = job.world.world.seed;
+  j["world_seed"] = job.world.simulation.seed;
   j["survival"] = r.survival;
   j["stop"] = enum_name(r.stop);
   j["failed"] = r.failed;
@@ -126,7 +126,8 @@ nlohmann::ordered_json result_json(const SimulateArguments& args, const LoadedGe
 
 // The noise seeds to draw: --noise-seeds, else world.noise_draws seeds from world.noise_seed
 // when it asks for more than one, else none (a single evaluation).
-std::vector<std::int64_t> noise_seeds_to_draw(const SimulateArguments& args, const TimeParams& w) {
+std::vector<std::int64_t> noise_seeds_to_draw(const SimulateArguments& args,
+                                              const SimulationParams& w) {
   if (!args.noise_seeds.empty()) return parse_seed_list(args.noise_seeds);
   std::vector<std::int64_t> seeds;
   if (w.noise_draws > 1)
@@ -149,13 +150,12 @@ DrawSummary summarise(std::vector<double> values) {
 void simulate_noise_draws(const Console& console, const SimulateArguments& args,
                           const JobParams& job, const Genome& genome,
                           const std::vector<std::int64_t>& seeds) {
-  const SimulationBudget budget{job.guards.max_steps, job.guards.wall_seconds};
   std::vector<SimulationResult> results;
   std::vector<double> survival, cells;
   for (std::int64_t seed : seeds) {
     WorldParams world = job.world;
-    world.world.noise_seed = seed;
-    results.push_back(simulate(world, genome, nullptr, budget));
+    world.simulation.noise_seed = seed;
+    results.push_back(simulate(world, genome, nullptr, job.guards));
     survival.push_back(results.back().survival);
     cells.push_back(results.back().max_cells);
   }
@@ -164,8 +164,8 @@ void simulate_noise_draws(const Console& console, const SimulateArguments& args,
     nlohmann::ordered_json j;
     j["genome"] = args.genome;
     j["preset"] = enum_name(job.preset);
-    j["world_seed"] = job.world.world.seed;
-    j["noise_keying"] = enum_name(job.world.world.noise_keying);
+    j["world_seed"] = job.world.simulation.seed;
+    j["noise_keying"] = enum_name(job.world.simulation.noise_keying);
     nlohmann::ordered_json draws = nlohmann::ordered_json::array();
     for (std::size_t i = 0; i < seeds.size(); ++i)
       draws.push_back({{"noise_seed", seeds[i]},
@@ -187,8 +187,9 @@ void simulate_noise_draws(const Console& console, const SimulateArguments& args,
   }
   console.out << "genome      " << args.genome << "\n"
               << "world       " << (args.job.empty() ? "the preset's defaults" : "job " + args.job)
-              << ", " << enum_name(job.preset) << " preset, world seed " << job.world.world.seed
-              << ", noise keying " << enum_name(job.world.world.noise_keying) << "\n"
+              << ", " << enum_name(job.preset) << " preset, world seed "
+              << job.world.simulation.seed << ", noise keying "
+              << enum_name(job.world.simulation.noise_keying) << "\n"
               << "noise seed    survival  stop            steps  max cells\n";
   char line[160];
   for (std::size_t i = 0; i < seeds.size(); ++i) {
@@ -272,7 +273,7 @@ void add_simulate_command(CLI::App& app, const Console& console) {
     const LoadedGenome genome = load_genome(args->genome, p.world.grn);
     for (const std::string& warning : genome.warnings)
       console.err << "benthic simulate: warning: " << warning << "\n";
-    const std::vector<std::int64_t> seeds = noise_seeds_to_draw(*args, p.world.world);
+    const std::vector<std::int64_t> seeds = noise_seeds_to_draw(*args, p.world.simulation);
     if (!seeds.empty()) {
       if (!args->record.empty())
         throw std::invalid_argument(
@@ -281,7 +282,7 @@ void add_simulate_command(CLI::App& app, const Console& console) {
       simulate_noise_draws(console, *args, p, genome.genome, seeds);
       return;
     }
-    const SimulationBudget budget{p.guards.max_steps, p.guards.wall_seconds};
+    const EvaluationBudget& budget = p.guards;
     SimulationResult result;
     if (args->record.empty()) {
       result = simulate(p.world, genome.genome, nullptr, budget);

@@ -44,8 +44,8 @@ double EvaluationTimeModel::at(int generation) const {
 EvaluationTimeModel default_time_model(const JobParams& job) {
   EvaluationTimeModel m;
   // A whole-duration organism at max_cells: about 1.1 us per cell-step (docs/benchmarks.md).
-  const double steps = job.world.world.duration / job.world.world.dt;
-  m.max_seconds = 1.1e-6 * steps * job.world.world.max_cells;
+  const double steps = job.world.simulation.duration / job.world.simulation.dt;
+  m.max_seconds = 1.1e-6 * steps * job.world.simulation.max_cells;
   for (int g = 0; g < job.evo.evolution.generations; ++g)
     m.mean_seconds.push_back(std::min(0.005 + 0.02 * g, m.max_seconds));
   m.bytes_per_row = 0;  // from the descriptor dimension, in plan_job
@@ -100,7 +100,7 @@ EvaluationTimeModel measured_time_model(const std::filesystem::path& directory) 
 double evaluations_in_generation(const JobParams& job, const std::string& condition_name,
                                  int generation) {
   const EvolutionParams& e = job.evo.evolution;
-  const double draws = job.world.world.noise_draws;
+  const double draws = job.world.simulation.noise_draws;
   if (generation == 0) return draws * e.population;
   const Condition condition = parse_condition(condition_name, job.evo.novelty);
   const double changed = 1.0 - (1.0 - e.crossover_rate) * (1.0 - e.mutation_rate);
@@ -141,7 +141,7 @@ CostPlan plan_job(const JobParams& job, int workers, const EvaluationTimeModel& 
   }
   p.wall_seconds += p.master_seconds;
   p.efficiency = p.wall_seconds > 0 ? p.cpu_seconds / (workers * p.wall_seconds) : 0;
-  p.worker_memory_bytes = kProcessBytes + kCellBytes * job.world.world.max_cells;
+  p.worker_memory_bytes = kProcessBytes + kCellBytes * job.world.simulation.max_cells;
   p.master_memory_bytes =
       kProcessBytes + 8.0 * archive_values + static_cast<double>(p.runs) * population * 2000.0;
   p.result_bytes = rows_bytes;
@@ -151,9 +151,11 @@ CostPlan plan_job(const JobParams& job, int workers, const EvaluationTimeModel& 
     const double trajectories =
         static_cast<double>(p.runs) *
         (std::ceil(static_cast<double>(generations) / job.output.trajectory_every) + 1);
-    const double frames = job.world.world.duration / job.world.world.dt / job.output.frame_interval;
+    const double frames =
+        job.world.simulation.duration / job.world.simulation.dt / job.output.frame_interval;
     // A champion is usually large: count half of max_cells per frame.
-    p.trajectory_bytes = trajectories * frames * 0.5 * job.world.world.max_cells * kFrameCellBytes;
+    p.trajectory_bytes =
+        trajectories * frames * 0.5 * job.world.simulation.max_cells * kFrameCellBytes;
   }
   return p;
 }

@@ -21,7 +21,4 @@ std::unique_ptr<Evaluator> make_evaluator(const JobParams& job,
 // The number of processes taking part (1 without MPI).
 int process_count();
 
-// Evaluation guards of a job.
-EvaluationGuards guards_of(const JobParams& job);
-
 }  // namespace benthic

@@ -98,9 +98,7 @@ void record_trajectory_again(const std::filesystem::path& path, const std::files
   info.genome = best->id;
   info.survival = best->evaluation.survival;
   info.program_version = program_version;
-  const EvaluationGuards guards = guards_of(job);
-  record_trajectory(path, job.world, best->genome, job.output.frame_interval, info,
-                    {guards.max_steps, guards.wall_seconds});
+  record_trajectory(path, job.world, best->genome, job.output.frame_interval, info, job.guards);
 }
 
 // Removes the trajectories a resumed run will write again, and those its job no longer asks
@@ -552,9 +550,10 @@ void ExperimentStore::record_trajectory_of_best(const Run& run) const {
   info.genome = best->id;
   info.survival = best->evaluation.survival;
   info.program_version = program_version_;
-  const EvaluationGuards guards = guards_of(job_);
+  EvaluationBudget budget = job_.guards;
+  budget.stop = stop_flag();  // a stop signal ends it: see evolve_and_store
   record_trajectory(layout_.trajectory_file(run.spec(), run.generation()), job_.world, best->genome,
-                    job_.output.frame_interval, info, {guards.max_steps, guards.wall_seconds});
+                    job_.output.frame_interval, info, budget);
 }
 
 void ExperimentStore::run_advanced(const Run& run) {
@@ -625,10 +624,6 @@ bool evolve_and_store(std::vector<Run> runs, const JobParams& job, ExperimentSto
       "continue with `benthic resume " +
       store.layout().directory.string() + "`");
   install_stop_signals(SecondSignal::exits_now);
-  set_simulation_interrupt(stop_flag());
-  struct PollNoMore {
-    ~PollNoMore() { set_simulation_interrupt(nullptr); }
-  } poll_no_more;
   auto evaluator = make_evaluator(job, stop_requested, err);
   ConsoleProgress progress(out, runs, job.evo.evolution.generations);
   StoreThenConsole observers(store, progress);

@@ -13,7 +13,7 @@ std::string WorkerJob::accept_job(std::string_view body) {
   try {
     const JobParams job = decode_job(body);
     world_ = job.world;
-    guards_ = guards_of(job);
+    budget_ = job.guards;  // no stop flag: stopping is the master's decision
     return "";
   } catch (const std::exception& e) {
     world_.reset();
@@ -34,7 +34,7 @@ std::string WorkerJob::answer_task(std::string_view body) const {
     outcome.run = task.run;
     outcome.genome_id = task.genome_id;
     if (!world_) throw std::runtime_error(missing_job_);
-    outcome.evaluation = evaluate_genome(*world_, task.genome, task.descriptor, guards_);
+    outcome.evaluation = evaluate_genome(*world_, task.genome, task.descriptor, budget_);
   } catch (const std::exception& e) {
     fail(e.what());
   } catch (...) {

@@ -33,7 +33,7 @@ class WorkerJob {
  private:
   int rank_;
   std::optional<WorldParams> world_;
-  EvaluationGuards guards_;
+  EvaluationBudget budget_;
   std::string missing_job_ = "no job received before the first task";
 };
 

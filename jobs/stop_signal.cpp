@@ -3,12 +3,17 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <csignal>
 #include <cstring>
 
 namespace benthic {
 namespace {
 
-volatile std::sig_atomic_t received = 0;  // see the header: the only mutable global
+// See the header: the only mutable global. The signal's number, and whether one arrived (for
+// pollers; a lock-free atomic may be written in a signal handler).
+volatile std::sig_atomic_t received = 0;
+std::atomic<bool> stopping{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
 // Written before the handlers can use them (install_stop_signals, set_exit_message), then only
 // read by the handler.
 volatile std::sig_atomic_t exit_on_second = 0;
@@ -24,6 +29,7 @@ extern "C" void on_stop_signal(int signal) {
     _exit(128 + signal);
   }
   received = signal;
+  stopping.store(true, std::memory_order_relaxed);
 }
 
 }  // namespace
@@ -37,13 +43,13 @@ void install_stop_signals(SecondSignal second) {
 }
 
 bool stop_requested() {
-  return received != 0;
+  return stopping.load(std::memory_order_relaxed);
 }
 int stop_signal() {
   return received;
 }
-const volatile std::sig_atomic_t* stop_flag() {
-  return &received;
+const std::atomic<bool>* stop_flag() {
+  return &stopping;
 }
 
 void set_exit_message(const std::string& line) {

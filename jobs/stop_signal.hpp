@@ -3,7 +3,7 @@
 // mutable global state the program has, because a signal handler can reach nothing else.
 #pragma once
 
-#include <csignal>
+#include <atomic>
 #include <string>
 
 namespace benthic {
@@ -19,8 +19,8 @@ void install_stop_signals(SecondSignal second = SecondSignal::noted);
 // True once one of them arrived; the signal's number, or 0.
 bool stop_requested();
 int stop_signal();
-// The flag the handler sets, for loops that poll it directly (engine::set_simulation_interrupt).
-const volatile std::sig_atomic_t* stop_flag();
+// The flag the handler sets, for loops that poll it directly (EvaluationBudget::stop).
+const std::atomic<bool>* stop_flag();
 // The line printed when a second signal ends the process at once (the handler can only write
 // text prepared beforehand); truncated to 511 bytes.
 void set_exit_message(const std::string& line);

@@ -8,7 +8,7 @@ WorldParams world_params(Preset preset) {
   WorldParams p;  // member defaults are the `paper` preset
   if (preset == Preset::original_2016) {
     // SPEC.md, the `original-2016` column of every table.
-    p.world.seed_position = Vec3{0, -60, 0};
+    p.simulation.seed_position = Vec3{0, -60, 0};
     p.nutrient.sources = 180;
     p.nutrient.quantity = 0.033;
     p.nutrient.depth_coefficient = 0.037;
@@ -36,7 +36,7 @@ std::vector<std::string> WorldParams::validate() const {
   for (std::size_t i = 1; i < descriptors.snapshot_times.size(); ++i)
     if (descriptors.snapshot_times[i] <= descriptors.snapshot_times[i - 1])
       errors.push_back("descriptors.snapshot_times must be strictly increasing");
-  if (world.seed_position.y() >= 0)
+  if (simulation.seed_position.y() >= 0)
     errors.push_back(
         "world.seed_position must be in the ground (y < 0): the seed starts in the mud");
   if (energy.growing_rate < energy.quiescent_rate)
@@ -48,11 +48,11 @@ std::vector<std::string> WorldParams::validate() const {
 }
 
 bool WorldParams::duration_steps_overflow() const {
-  return world.duration / world.dt > 2.1e9;
+  return simulation.duration / simulation.dt > 2.1e9;
 }
 
 int WorldParams::max_steps() const {
-  return static_cast<int>(std::ceil(world.duration / world.dt)) + 2;
+  return static_cast<int>(std::ceil(simulation.duration / simulation.dt)) + 2;
 }
 
 }  // namespace benthic

@@ -23,7 +23,7 @@ inline constexpr EnumNames<NoiseKeying, 2> enum_names(NoiseKeying) {
 }
 
 // [world]: time, stop conditions, the seed cell, the cells' noise (SPEC §1, §2.1, §8).
-struct TimeParams {
+struct SimulationParams {
   double dt = 1.0 / 150.0;        // time step
   double duration = 500.0;        // the run stops when the clock exceeds it
   int max_cells = 1000;           // the run stops as soon as there are more cells
@@ -428,7 +428,7 @@ struct DescriptorParams {
 };
 
 struct WorldParams {
-  TimeParams world;
+  SimulationParams simulation;
   NutrientParams nutrient;
   LightParams light;
   EnvironmentParams environment;
@@ -442,7 +442,7 @@ struct WorldParams {
 
   template <class V>
   void visit(V& v) {
-    v.section("world", world);
+    v.section("world", simulation);
     v.section("nutrient", nutrient);
     v.section("light", light);
     v.section("environment", environment);

@@ -9,7 +9,7 @@ namespace benthic {
 
 std::size_t CellStore::add(CellId cell_id, const Vec3& at, double relative_vol,
                            const WorldParams& params) {
-  const double rest = params.world.base_radius * std::cbrt(relative_vol);
+  const double rest = params.simulation.base_radius * std::cbrt(relative_vol);
   id.push_back(cell_id);
   position.push_back(at);
   velocity.push_back(Vec3::Zero());
@@ -34,7 +34,7 @@ std::size_t CellStore::add(CellId cell_id, const Vec3& at, double relative_vol,
 
 void CellStore::set_relative_volume(std::size_t i, double v, const WorldParams& params) {
   relative_volume[i] = v;
-  rest_radius[i] = params.world.base_radius * std::cbrt(v);
+  rest_radius[i] = params.simulation.base_radius * std::cbrt(v);
   mass[i] = params.mechanics.mass_per_volume * v;
   radius[i] =
       std::clamp(radius[i], rest_radius[i], params.mechanics.max_radius_factor * rest_radius[i]);

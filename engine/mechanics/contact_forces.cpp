@@ -121,7 +121,7 @@ void contact_forces(CellStore& cells, std::vector<Contact>& contacts, const Worl
   const auto& adh = params.adhesion;
   const ContactConstants constants{
       mech.collision_factor, mech.collision_damping, adh.min_anchor_depth, adh.bond_reach,
-      adh.max_bond_length,   adh.bond_strength,      adh.damping_ratio,    params.world.dt};
+      adh.max_bond_length,   adh.bond_strength,      adh.damping_ratio,    params.simulation.dt};
   const std::size_t n = cells.size();
   for (std::size_t i = 0; i < n; ++i) {
     cells.volume[i] = sphere_volume(cells.radius[i]);

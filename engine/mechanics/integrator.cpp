@@ -13,7 +13,7 @@ Quat rotated(const Quat& q, const Vec3& turn) {
 }  // namespace
 
 void integrate(CellStore& cells, const WorldParams& params) {
-  const double dt = params.world.dt;
+  const double dt = params.simulation.dt;
   const double inertia_factor = params.mechanics.inertia_factor;
   for (std::size_t i = 0; i < cells.size(); ++i) {
     const double m = cells.mass[i];

@@ -21,7 +21,7 @@ void compute_areas(CellStore& cells, const std::vector<Contact>& contacts,
 
 void update_pressures_and_radii(CellStore& cells, const WorldParams& params) {
   const auto& m = params.mechanics;
-  const double dt = params.world.dt;
+  const double dt = params.simulation.dt;
   const bool spring_to_base = m.radius_damping_mode == RadiusDamping::spring_to_base;
   for (std::size_t i = 0; i < cells.size(); ++i) {
     const double rest = cells.rest_radius[i];
@@ -31,7 +31,7 @@ void update_pressures_and_radii(CellStore& cells, const WorldParams& params) {
     const double r = cells.radius[i];
     // paper: a true damping of dR/dt; 2016: the "previous" radius stays the base radius, so the
     // term pulls the radius toward it like a spring.
-    const double r_prev = spring_to_base ? params.world.base_radius : cells.previous_radius[i];
+    const double r_prev = spring_to_base ? params.simulation.base_radius : cells.previous_radius[i];
     const double next = r + dt * dt * (f_v - f_a - m.radius_damping * (r - r_prev) / dt);
     cells.previous_radius[i] = r;
     cells.radius[i] = std::clamp(next, rest, m.max_radius_factor * rest);

@@ -273,23 +273,4 @@ Descriptors DescriptorRecorder::finish(double survival) const {
   return d;
 }
 
-double descriptor_distance(std::span<const double> a, std::span<const double> b) {
-  if (a.size() != b.size())
-    throw std::invalid_argument("descriptor_distance: descriptors of sizes " +
-                                std::to_string(a.size()) + " and " + std::to_string(b.size()));
-  double sum = 0.0;
-  for (std::size_t i = 0; i < a.size(); ++i) sum += (a[i] - b[i]) * (a[i] - b[i]);
-  return std::sqrt(sum);
-}
-
-double nm0_distance(const Descriptors& a, const Descriptors& b) {
-  return descriptor_distance(a.nm0, b.nm0);
-}
-double nm1_distance(const Descriptors& a, const Descriptors& b) {
-  return descriptor_distance(a.nm1, b.nm1);
-}
-double nm2_distance(const Descriptors& a, const Descriptors& b) {
-  return descriptor_distance(a.nm2, b.nm2);
-}
-
 }  // namespace benthic

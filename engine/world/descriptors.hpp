@@ -1,5 +1,5 @@
 // The behaviour descriptors Nm0, Nm1 and Nm2 of an evaluation (SPEC.md §7), measured by a
-// recorder the world calls after every step, and their Euclidean distances.
+// recorder the world calls after every step (novelty measures their distances: evo/novelty).
 //
 //   Nm0: survival time; the largest number of cells after any step (the seed counts: it starts at
 //        the number of cells at the start, 1); the lowest cell centre ever seen / 40 (the minimum
@@ -100,11 +100,5 @@ class DescriptorRecorder {
   std::vector<Vec3> last_positions_;
   std::vector<double> last_radii_;
 };
-
-// Euclidean distances over the flattened descriptors (SPEC §7, novelty).
-double descriptor_distance(std::span<const double> a, std::span<const double> b);
-double nm0_distance(const Descriptors& a, const Descriptors& b);
-double nm1_distance(const Descriptors& a, const Descriptors& b);
-double nm2_distance(const Descriptors& a, const Descriptors& b);
 
 }  // namespace benthic

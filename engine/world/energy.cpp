@@ -53,7 +53,7 @@ void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiolog
   std::vector<double>& ratio = scratch.ratio;
   std::vector<double>& peak = scratch.peak;
   std::vector<double>& limit = scratch.limit;
-  const double dt = params.world.dt;
+  const double dt = params.simulation.dt;
   const auto& e = params.energy;
   const bool reach_exponent_one = params.nutrient.reach_exponent == 1;
   const double reach2 = params.nutrient.reach * params.nutrient.reach;
@@ -218,7 +218,7 @@ void exchange_energy(const WorldParams& params, const std::vector<Contact>& cont
   // Nutrient (lane 0) and light (lane 1) per contact in one pass: each level only ever reads and
   // writes its own array, so every value sees the same operations in the same order as two
   // passes would do.
-  const double dt = params.world.dt;
+  const double dt = params.simulation.dt;
   std::vector<double>& nutrient = bio.nutrient;
   std::vector<double>& light = bio.light;
   const DoublePair zero(0.0);

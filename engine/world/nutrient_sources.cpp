@@ -84,7 +84,8 @@ std::vector<NutrientSource> generate_nutrient_sources(const NutrientParams& para
 }
 
 std::vector<NutrientSource> generate_nutrient_sources(const WorldParams& params) {
-  return generate_nutrient_sources(params.nutrient, params.world.seed, params.world.seed_position);
+  return generate_nutrient_sources(params.nutrient, params.simulation.seed,
+                                   params.simulation.seed_position);
 }
 
 double available_nutrient(const NutrientParams& params, const NutrientSource& source,

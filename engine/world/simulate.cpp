@@ -7,16 +7,8 @@
 #include "engine/world/world.hpp"
 
 namespace benthic {
-namespace {
-const volatile std::sig_atomic_t* interrupt_flag = nullptr;
-}  // namespace
-
-void set_simulation_interrupt(const volatile std::sig_atomic_t* flag) {
-  interrupt_flag = flag;
-}
-
 SimulationResult simulate(const WorldParams& params, const Genome& genome, Recorder* recorder,
-                          const SimulationBudget& budget) {
+                          const EvaluationBudget& budget) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   SimulationResult result;
@@ -25,10 +17,11 @@ SimulationResult simulate(const WorldParams& params, const Genome& genome, Recor
   const int interval = recorder ? std::max(1, recorder->interval()) : 0;
   if (recorder) recorder->record(world.frame());
   std::size_t max_cells = world.cell_count();
-  const std::size_t cell_limit = static_cast<std::size_t>(params.world.max_cells);
+  const std::size_t cell_limit = static_cast<std::size_t>(params.simulation.max_cells);
   try {
     for (;;) {
-      if (interrupt_flag && *interrupt_flag) throw SimulationInterrupted{};
+      if (budget.stop && budget.stop->load(std::memory_order_relaxed))
+        throw SimulationInterrupted{};
       world.step();
       const std::size_t n = world.cell_count();
       max_cells = std::max(max_cells, n);
@@ -42,7 +35,7 @@ SimulationResult simulate(const WorldParams& params, const Genome& genome, Recor
         result.stop = StopReason::too_many_cells;
         break;
       }
-      if (world.clock() > params.world.duration) {
+      if (world.clock() > params.simulation.duration) {
         result.stop = StopReason::duration;
         break;
       }

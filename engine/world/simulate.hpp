@@ -3,13 +3,13 @@
 // seed being a parameter (§8); only `wall_seconds` varies between calls.
 #pragma once
 
-#include <csignal>
 #include <string>
 
 #include "engine/core/param_info.hpp"
 #include "engine/core/world_params.hpp"
 #include "engine/grn/genome.hpp"
 #include "engine/world/descriptors.hpp"
+#include "engine/world/evaluation_budget.hpp"
 #include "engine/world/recorder.hpp"
 
 namespace benthic {
@@ -24,11 +24,6 @@ inline constexpr EnumNames<StopReason, 6> enum_names(StopReason) {
            {"numerical-error", StopReason::numerical}}};
 }
 
-struct SimulationBudget {
-  int max_steps = 0;          // 0: no limit beyond the duration
-  double wall_seconds = 0.0;  // 0: no limit
-};
-
 struct SimulationResult {
   double survival = 0;  // the clock when the run stopped (the fitness)
   StopReason stop = StopReason::extinct;
@@ -42,15 +37,12 @@ struct SimulationResult {
   std::string failure;
 };
 
-// Thrown by simulate() when the flag given to set_simulation_interrupt() is non-zero at a step:
-// the evaluation has no result. Not a std::exception, so that no `catch (std::exception&)` turns
-// it into a failed evaluation.
+// Thrown by simulate() when the budget's stop flag is set at a step: the evaluation has no
+// result. Not a std::exception, so that no `catch (std::exception&)` turns it into a failed
+// evaluation.
 struct SimulationInterrupted {};
-// A flag (a signal handler's) that every simulate() in this process polls before each step;
-// nullptr (the default) polls nothing. Results do not depend on it.
-void set_simulation_interrupt(const volatile std::sig_atomic_t* flag);
 
 SimulationResult simulate(const WorldParams& params, const Genome& genome,
-                          Recorder* recorder = nullptr, const SimulationBudget& budget = {});
+                          Recorder* recorder = nullptr, const EvaluationBudget& budget = {});
 
 }  // namespace benthic

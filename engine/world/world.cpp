@@ -19,15 +19,15 @@ World::World(const WorldParams& params, const Genome& genome)
       nutrient_field_(params.nutrient),
       morphogens_(params.morphogen) {
   const CellId seed{next_id_++};
-  cells_.add(seed, params_.world.seed_position, 1.0, params_);
-  bio_.add(kNoCell, params_.world.seed_light, params_.world.seed_nutrient,
+  cells_.add(seed, params_.simulation.seed_position, 1.0, params_);
+  bio_.add(kNoCell, params_.simulation.seed_light, params_.simulation.seed_nutrient,
            CellNoise::seed_cell(noise_origin(), seed));
   grn_ = network_.initial_concentrations(16);
 }
 
 void World::step() {
   // 1. The clock advances at the start of the step.
-  clock_ += params_.world.dt;
+  clock_ += params_.simulation.dt;
   ++steps_;
   // 2. Sensing, 3. energy, 4. morphogen emitters from the last behaviour phase's emissions.
   sense();
@@ -106,13 +106,13 @@ Vec3 World::division_axis(std::size_t i) {
 }
 
 NoiseOrigin World::noise_origin() const {
-  return {params_.world.noise_keying, static_cast<std::uint64_t>(params_.world.seed), genome_hash_,
-          params_.world.noise_seed};
+  return {params_.simulation.noise_keying, static_cast<std::uint64_t>(params_.simulation.seed), genome_hash_,
+          params_.simulation.noise_seed};
 }
 
 void World::behave() {
   const std::size_t n = cells_.size();
-  const double dt = params_.world.dt;
+  const double dt = params_.simulation.dt;
   const auto& energy = params_.energy;
   network_.step_cells(grn_.leftCols(static_cast<Eigen::Index>(n)));
   // The contact search's adjacency describes these cells and the contacts before its new ones

@@ -64,7 +64,7 @@ void BM_FullPhysicsGrowingToThousand(benchmark::State& state) {
     Bench b;
     b.add({0, -20, 0});
     RandomStream rng(7, Purpose::test);
-    const double growth = b.params.growth.rate_mean * b.params.world.dt;
+    const double growth = b.params.growth.rate_mean * b.params.simulation.dt;
     while (b.cells.size() < 1024) {
       const std::size_t n = b.cells.size();
       for (std::size_t i = 0; i < n; ++i) {

@@ -238,7 +238,7 @@ ContactConstants default_constants(double collision_damping) {
   const auto& mech = params.mechanics;
   const auto& adh = params.adhesion;
   return {mech.collision_factor, collision_damping, adh.min_anchor_depth, adh.bond_reach,
-          adh.max_bond_length,   adh.bond_strength, adh.damping_ratio,    params.world.dt};
+          adh.max_bond_length,   adh.bond_strength, adh.damping_ratio,    params.simulation.dt};
 }
 
 // A plausible contact: overlapping cells of radii 8-14 (a few just apart), pressures of both

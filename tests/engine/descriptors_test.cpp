@@ -365,25 +365,5 @@ TEST(Original2016Frame, PlanarCellsGiveThePlaneNormalAndTheLongestPair) {
   EXPECT_NEAR((f.centre - centroid).norm(), 0.0, 1e-9);
 }
 
-// ------------------------------------------------------------------------------------ distances
-
-TEST(DescriptorDistance, EuclideanOverEachFlattenedDescriptor) {
-  Descriptors a, b;
-  a.nm0 = {10, 3, -1};
-  b.nm0 = {13, 7, -1};
-  a.nm1.fill(0.0);
-  b.nm1.fill(0.0);
-  b.nm1[9] = 2.0;
-  b.nm1[0] = -10.0;
-  a.nm2 = std::vector<double>(20, 0.0);
-  b.nm2 = std::vector<double>(20, 1.0);
-  EXPECT_EQ(nm0_distance(a, b), 5.0);
-  EXPECT_EQ(nm1_distance(a, b), std::sqrt(104.0));
-  EXPECT_EQ(nm2_distance(a, b), std::sqrt(20.0));
-  EXPECT_EQ(nm2_distance(a, a), 0.0);
-  b.nm2.pop_back();
-  EXPECT_THROW(nm2_distance(a, b), std::invalid_argument);
-}
-
 }  // namespace
 }  // namespace benthic

@@ -49,7 +49,7 @@ TEST(Ground, ForceAboveTheThresholdMovesByTheExcessWithoutInertia) {
   s.cells.applied_force[0] = Vec3(0, 0, push);
   const int steps = 100;
   s.step(steps);
-  const double dt = s.params.world.dt;
+  const double dt = s.params.simulation.dt;
   const double per_step = (push - threshold) * dt * dt / 0.04;
   EXPECT_NEAR(s.cells.position[0].z(), steps * per_step, 1e-9);
   EXPECT_EQ(s.cells.velocity[0], Vec3::Zero());  // no speed carried between steps
@@ -80,7 +80,7 @@ TEST(Rotation, AngularVelocityDecaysUnderAngularDamping) {
   s.cells.angular_velocity[0] = Vec3(0, 0, 1);
   s.step(1);
   const double inertia = 0.4 * 0.04 * 1600.0;
-  const double dt = s.params.world.dt;
+  const double dt = s.params.simulation.dt;
   EXPECT_NEAR(s.cells.angular_velocity[0].z(), 1.0 - 50.0 * dt / inertia, 1e-12);
   s.step(2000);
   EXPECT_LT(s.cells.angular_velocity[0].norm(), 1e-6);

@@ -41,7 +41,7 @@ TEST(NutrientSources, SourceZeroSitsAtTheSeedWithContentQ) {
     const WorldParams params = world_params(preset);
     const std::vector<NutrientSource> sources = generate_nutrient_sources(params);
     ASSERT_EQ(sources.size(), static_cast<std::size_t>(params.nutrient.sources));
-    EXPECT_EQ(sources[0].position, params.world.seed_position);
+    EXPECT_EQ(sources[0].position, params.simulation.seed_position);
     EXPECT_EQ(sources[0].content, params.nutrient.quantity);
     EXPECT_EQ(sources[0].initial, params.nutrient.quantity);
   }
@@ -75,7 +75,7 @@ TEST(NutrientSources, TheLayoutIsAPureFunctionOfTheSeed) {
   WorldParams params = world_params(Preset::paper);
   const auto a = generate_nutrient_sources(params);
   const auto b = generate_nutrient_sources(params);
-  params.world.seed = 1001;
+  params.simulation.seed = 1001;
   const auto c = generate_nutrient_sources(params);
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].position, b[i].position);
@@ -99,7 +99,8 @@ TEST(NutrientField, SeedAtItsStartSensesTheSpecValue) {
     const WorldParams params = world_params(c.preset);
     NutrientField field(params.nutrient);
     field.update(generate_nutrient_sources(params));
-    EXPECT_NEAR(field.sensed(params.world.seed_position), c.expected, 5e-5) << enum_name(c.preset);
+    EXPECT_NEAR(field.sensed(params.simulation.seed_position), c.expected, 5e-5)
+        << enum_name(c.preset);
   }
 }
 
@@ -163,7 +164,8 @@ TEST(NutrientField, KeptCandidatesOfAFewCellsFollowMovesAndDrainsToTheBit) {
     NutrientField field(params.nutrient);
     field.update(sources);
     std::vector<Vec3> cells;
-    for (int i = 0; i < 5; ++i) cells.push_back(params.world.seed_position + Vec3{10.0 * i, 0, 0});
+    for (int i = 0; i < 5; ++i)
+      cells.push_back(params.simulation.seed_position + Vec3{10.0 * i, 0, 0});
     std::vector<double> sensed(cells.size());
     int positive = 0;
     for (int step = 0; step < 400; ++step) {
@@ -317,7 +319,7 @@ TEST(NutrientGradient, NearTheSurfaceItPointsDownBecauseUpperSamplesReadZero) {
   const WorldParams params = world_params(Preset::paper);
   NutrientField field(params.nutrient);
   field.update(generate_nutrient_sources(params));
-  const Vec3 g = field.gradient(params.world.seed_position);
+  const Vec3 g = field.gradient(params.simulation.seed_position);
   EXPECT_LT(g.y(), -0.9);
 }
 

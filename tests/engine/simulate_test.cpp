@@ -32,7 +32,7 @@ Genome drawn_genome(int draw, const GrnParams& grn) {
 // The paper's world, the growers stopped at 150 cells so that a run takes well under a second.
 WorldParams capped_world() {
   WorldParams params = world_params(Preset::paper);
-  params.world.max_cells = 150;
+  params.simulation.max_cells = 150;
   return params;
 }
 
@@ -127,42 +127,42 @@ TEST(Simulate, ApoptosisAtOnceSurvivesOneStep) {
     const SimulationResult r = simulate(params, test::genome_favouring({Output::a}, params.grn));
     EXPECT_EQ(r.stop, StopReason::extinct);
     EXPECT_EQ(r.steps, 1);
-    EXPECT_EQ(r.survival, params.world.dt);
+    EXPECT_EQ(r.survival, params.simulation.dt);
     EXPECT_EQ(r.max_cells, 1);
   }
 }
 
 TEST(Simulate, TooManyCellsStopsAtTheFirstStepOverTheLimit) {
   WorldParams params = world_params(Preset::paper);
-  params.world.max_cells = 40;
+  params.simulation.max_cells = 40;
   const Genome grower = drawn_genome(kGrowerDraws[0], params.grn);
   const SimulationResult r = simulate(params, grower);
   EXPECT_EQ(r.stop, StopReason::too_many_cells);
   EXPECT_FALSE(r.failed);  // a legitimate end: the organism is as big as the world allows
-  EXPECT_GT(r.max_cells, params.world.max_cells);
-  EXPECT_NEAR(r.survival, r.steps * params.world.dt, 1e-9);
+  EXPECT_GT(r.max_cells, params.simulation.max_cells);
+  EXPECT_NEAR(r.survival, r.steps * params.simulation.dt, 1e-9);
   // One step less, and the organism was still within the limit.
-  const SimulationResult before = simulate(params, grower, nullptr, SimulationBudget{r.steps - 1});
+  const SimulationResult before = simulate(params, grower, nullptr, EvaluationBudget{r.steps - 1});
   EXPECT_EQ(before.stop, StopReason::step_budget);
-  EXPECT_LE(before.max_cells, params.world.max_cells);
+  EXPECT_LE(before.max_cells, params.simulation.max_cells);
 }
 
 TEST(Simulate, StepBudgetMakesAFailedResult) {
   const WorldParams params = world_params(Preset::paper);
   const SimulationResult r = simulate(params, test::genome_favouring({Output::q}, params.grn),
-                                      nullptr, SimulationBudget{500, 0.0});
+                                      nullptr, EvaluationBudget{500, 0.0});
   EXPECT_EQ(r.stop, StopReason::step_budget);
   EXPECT_TRUE(r.failed);
   EXPECT_NE(r.failure.find("500"), std::string::npos) << r.failure;
   EXPECT_EQ(r.steps, 500);
-  EXPECT_NEAR(r.survival, 500 * params.world.dt, 1e-12);  // kept for diagnosis
+  EXPECT_NEAR(r.survival, 500 * params.simulation.dt, 1e-12);  // kept for diagnosis
 }
 
 TEST(Simulate, WallBudgetMakesAFailedResult) {
   // The clock is read every 64 steps: a budget no step can meet stops at step 64.
   const WorldParams params = world_params(Preset::paper);
   const SimulationResult r = simulate(params, test::genome_favouring({Output::q}, params.grn),
-                                      nullptr, SimulationBudget{0, 1e-12});
+                                      nullptr, EvaluationBudget{0, 1e-12});
   EXPECT_EQ(r.stop, StopReason::wall_budget);
   EXPECT_TRUE(r.failed);
   EXPECT_EQ(r.steps, 64);
@@ -182,7 +182,7 @@ TEST(Simulate, Nm0HoldsTheSurvivalAndTheLargestCellCount) {
 TEST(Simulate, WorldSeedChangesTheLayoutAndTheResultOfAGrower) {
   const WorldParams params = capped_world();
   WorldParams reseeded = params;
-  reseeded.world.seed = 7;
+  reseeded.simulation.seed = 7;
   const auto sources = generate_nutrient_sources(params);
   const auto moved = generate_nutrient_sources(reseeded);
   ASSERT_EQ(sources.size(), moved.size());

@@ -129,7 +129,7 @@ TEST(WorldStateGolden, EveryStepOfEveryCaseHasItsGoldenHash) {
   for (const Case& c : kCases) {
     SCOPED_TRACE(c.name);
     WorldParams params = world_params(c.preset);
-    params.world.noise_keying = c.keying;
+    params.simulation.noise_keying = c.keying;
     RandomGenomeShape shape;
     shape.regulatory = c.regulatory;
     const Genome genome = drawn_genome(c.draw, params.grn, shape);

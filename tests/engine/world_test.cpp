@@ -48,7 +48,7 @@ TEST(World, SeedChoosingApoptosisDiesInTheFirstStep) {
     const WorldParams params = world_params(preset);
     const Death d = run_until_dead(params, test::genome_favouring({Output::a}, params.grn));
     EXPECT_EQ(d.steps, 1);
-    EXPECT_DOUBLE_EQ(d.clock, params.world.dt);
+    EXPECT_DOUBLE_EQ(d.clock, params.simulation.dt);
   }
 }
 
@@ -64,7 +64,7 @@ TEST(World, GrowingSeedDividesAfterDoublingItsVolume) {
   }
   ASSERT_GT(first_division, 0);
   // Doubling takes about 2.9 time units (430 steps) at the mean growth rate.
-  EXPECT_NEAR(first_division * params.world.dt, 2.9, 0.6);
+  EXPECT_NEAR(first_division * params.simulation.dt, 2.9, 0.6);
   // Division halves the energies: in the mud (no light to absorb) the light is conserved.
   const auto& bio = world.biology();
   EXPECT_EQ(bio.light[0] + bio.light[1], light_before);
@@ -106,7 +106,7 @@ TEST(Energy, CellToCellExchangeConservesTheTotal) {
 TEST(Energy, SourceLosesExactlyWhatTheCellGains) {
   WorldParams params = world_params(Preset::paper);
   CellStore cells;
-  cells.add(CellId{0}, params.world.seed_position, 1.0, params);
+  cells.add(CellId{0}, params.simulation.seed_position, 1.0, params);
   CellBiology bio;
   bio.add(kNoCell, 0.5, 0.15, CellNoise());
   auto sources = generate_nutrient_sources(params);
@@ -135,7 +135,7 @@ TEST(Energy, AbsorptionTrustingItsOwnDrainsEqualsComparingEverySource) {
   CellBiology bio, bio_fresh;
   for (int i = 0; i < 3; ++i) {
     cells.add(CellId{static_cast<std::uint32_t>(i)},
-              params.world.seed_position + Vec3{30.0 * i, -20.0 * i, 0}, 1.0, params);
+              params.simulation.seed_position + Vec3{30.0 * i, -20.0 * i, 0}, 1.0, params);
     bio.add(kNoCell, 0.5, 0.01, CellNoise());
     bio_fresh.add(kNoCell, 0.5, 0.01, CellNoise());
   }

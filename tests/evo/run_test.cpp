@@ -15,8 +15,8 @@ namespace {
 
 WorldParams small_world() {
   WorldParams w = world_params(Preset::paper);
-  w.world.duration = 60;
-  w.world.max_cells = 60;
+  w.simulation.duration = 60;
+  w.simulation.max_cells = 60;
   return w;
 }
 
@@ -115,7 +115,7 @@ TEST(EvaluateGenome, SeveralNoiseDrawsGiveTheMedianDraw) {
   // world.noise_draws = K: the median survival over noise seeds s .. s + K - 1, the descriptors
   // of the median draw.
   WorldParams world = small_world();
-  world.world.noise_seed = 3;
+  world.simulation.noise_seed = 3;
   // A genome whose outcome depends on the draw (one that divides).
   const benthic::Run run({0, "survival", 5}, small_evo(40, 1), world.input_count());
   Genome genome;
@@ -124,7 +124,7 @@ TEST(EvaluateGenome, SeveralNoiseDrawsGiveTheMedianDraw) {
     single.clear();
     for (int k = 0; k < 3; ++k) {
       WorldParams one = world;
-      one.world.noise_seed = 3 + k;
+      one.simulation.noise_seed = 3 + k;
       single.push_back(evaluate_genome(one, candidate.genome, Descriptor::nm0, {}));
     }
     genome = candidate.genome;
@@ -133,7 +133,7 @@ TEST(EvaluateGenome, SeveralNoiseDrawsGiveTheMedianDraw) {
       break;
   }
   ASSERT_NE(single[0].survival, single[1].survival) << "no genome with three distinct draws";
-  world.world.noise_draws = 3;
+  world.simulation.noise_draws = 3;
   const Evaluation median = evaluate_genome(world, genome, Descriptor::nm0, {});
   std::vector<double> survival{single[0].survival, single[1].survival, single[2].survival};
   std::sort(survival.begin(), survival.end());
@@ -142,7 +142,7 @@ TEST(EvaluateGenome, SeveralNoiseDrawsGiveTheMedianDraw) {
   for (const Evaluation& e : single)
     descriptor_of_a_median_draw |= e.survival == survival[1] && e.descriptor == median.descriptor;
   EXPECT_TRUE(descriptor_of_a_median_draw);
-  world.world.noise_draws = 2;
+  world.simulation.noise_draws = 2;
   const Evaluation two = evaluate_genome(world, genome, Descriptor::nm0, {});
   EXPECT_EQ(two.survival, 0.5 * (single[0].survival + single[1].survival));
 }

@@ -13,8 +13,8 @@ namespace {
 
 TEST(SelectionWorks, MedianSurvivalRisesToTheQuiescentSeedsWithinTenGenerations) {
   WorldParams world = world_params(Preset::paper);
-  world.world.duration = 60;    // long enough to tell a quiescent seed (41.7) from early deaths
-  world.world.max_cells = 100;  // bounds the cost of the few explosive growers
+  world.simulation.duration = 60;  // long enough to tell a quiescent seed (41.7) from early deaths
+  world.simulation.max_cells = 100;  // bounds the cost of the few explosive growers
   EvoParams evo = evo_params(Preset::paper);
   evo.evolution.population = 50;
   evo.evolution.generations = 10;

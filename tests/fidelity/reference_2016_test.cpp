@@ -46,8 +46,8 @@ std::vector<std::pair<int, int>> benthic_trace(const WorldParams& params, const 
   std::vector<std::pair<int, int>> trace;
   int last = -1;
   while (world.cell_count() > 0 && world.steps() < max_steps &&
-         static_cast<int>(world.cell_count()) <= params.world.max_cells &&
-         world.clock() <= params.world.duration) {
+         static_cast<int>(world.cell_count()) <= params.simulation.max_cells &&
+         world.clock() <= params.simulation.duration) {
     world.step();
     const int cells = static_cast<int>(world.cell_count());
     if (cells != last) trace.emplace_back(world.steps(), cells), last = cells;
@@ -85,7 +85,7 @@ TEST(Reference2016, ApoptoticAndQuiescentSeedsAreExact) {
   EXPECT_NEAR(quiescent.survival, 41.673333, 1e-6);
   // They draw no random number: every draw gives the same outcome.
   WorldParams other = params;
-  other.world.noise_seed = 7;
+  other.simulation.noise_seed = 7;
   EXPECT_EQ(simulate(other, reference_genome("quiescent", params)).steps, 6251);
   EXPECT_EQ(simulate(other, reference_genome("apoptosis", params)).steps, 1);
 }
@@ -133,7 +133,7 @@ TEST(Reference2016, OtherDrawsChangeTheFirstDivision) {
   WorldParams params = world_params(Preset::original_2016);
   const Genome genome = reference_genome("two_cells", params);
   const FirstDivision shared = first_division(params, genome);
-  params.world.noise_seed = 1;
+  params.simulation.noise_seed = 1;
   const FirstDivision other = first_division(params, genome);
   EXPECT_NE(shared.axis, other.axis);
 }

@@ -61,7 +61,7 @@ TEST(Reseeded2016, SurvivalOverTenDrawsIsIndistinguishableFromThe2016Program) {
     const Genome genome = load_genome(kReference + name + ".dna", params.grn).genome;
     Draws ours;
     for (int seed = 1; seed <= 10; ++seed) {
-      params.world.noise_seed = seed;
+      params.simulation.noise_seed = seed;
       const SimulationResult r = simulate(params, genome);
       ours.survival.push_back(r.survival);
       ours.max_cells.push_back(r.max_cells);

@@ -143,11 +143,11 @@ TEST(JobFile, SetValuesAreTomlWithBareStringsForTextFields) {
                 {"world.seed_position=[0,-70,0]", "experiment.conditions=[\"survival\"]",
                  "mechanics.radius_damping_mode=spring-to-base", "experiment.name=2024",
                  "world.duration = 100"});
-  EXPECT_EQ(job.params.world.world.seed_position, Vec3(0, -70, 0));
+  EXPECT_EQ(job.params.world.simulation.seed_position, Vec3(0, -70, 0));
   EXPECT_THAT(job.params.experiment.conditions, ElementsAre("survival"));
   EXPECT_EQ(job.params.world.mechanics.radius_damping_mode, RadiusDamping::spring_to_base);
   EXPECT_EQ(job.params.experiment.name, "2024");
-  EXPECT_EQ(job.params.world.world.duration, 100.0);
+  EXPECT_EQ(job.params.world.simulation.duration, 100.0);
 }
 
 TEST(JobFile, SetAcceptsAListOfBareWordsWhoseQuotesTheShellRemoved) {
@@ -162,7 +162,8 @@ TEST(JobFile, TheLastSetOfAKeyWins) {
 }
 
 TEST(JobFile, IntegerIsAcceptedForAFloatKey) {
-  EXPECT_EQ(parse_job("[world]\nduration = 100\n", "job.toml").params.world.world.duration, 100.0);
+  EXPECT_EQ(parse_job("[world]\nduration = 100\n", "job.toml").params.world.simulation.duration,
+            100.0);
 }
 
 TEST(JobFileErrors, UnknownKeySuggestsTheClosestKeyWithItsLine) {
@@ -513,7 +514,7 @@ TEST(ShippedJobs, QuickstartIsASmallPaperExperiment) {
   EXPECT_EQ(p.experiment.runs_per_condition, 2);
   EXPECT_EQ(p.evo.evolution.population, 20);
   EXPECT_EQ(p.evo.evolution.generations, 8);
-  EXPECT_EQ(p.world.world.duration, 100.0);
+  EXPECT_EQ(p.world.simulation.duration, 100.0);
 }
 
 TEST(Reference, HasEveryKeyOnceWithTypeAndBothDefaults) {

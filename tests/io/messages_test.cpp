@@ -85,7 +85,7 @@ TEST(Messages, JobRoundTripGivesTheSameResolvedJob) {
   const JobParams back = decode_job(encode_job(job));
   EXPECT_EQ(job_to_json(back), job_to_json(job));
   EXPECT_EQ(back.preset, Preset::original_2016);
-  EXPECT_EQ(back.world.world.duration, 20.5);
+  EXPECT_EQ(back.world.simulation.duration, 20.5);
 }
 
 TEST(Messages, ShutdownHasAnEmptyBodyThatDecodes) {

@@ -25,8 +25,8 @@ struct Replay {
   Genome genome;
   TrajectoryInfo info;
   Replay() {
-    job.world.world.duration = 12;
-    job.world.world.max_cells = 20;
+    job.world.simulation.duration = 12;
+    job.world.simulation.max_cells = 20;
     genome = test::genome_favouring({Output::d0}, job.world.grn);
     info = {job_to_json(job), genome_to_json(genome), "nm0-1", 3, GenomeId{17}, 12.0, "0.1.0"};
   }

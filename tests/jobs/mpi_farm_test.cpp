@@ -95,7 +95,7 @@ TEST(MpiWorker, AnswersATaskWithWhatEvaluateGenomeGives) {
   EXPECT_EQ(outcome.run, task.run);
   EXPECT_EQ(outcome.genome_id, task.genome_id);
   EXPECT_EQ(timeless(outcome.evaluation),
-            timeless(evaluate_genome(job.world, task.genome, task.descriptor, guards_of(job))));
+            timeless(evaluate_genome(job.world, task.genome, task.descriptor, job.guards)));
 }
 
 TEST(MpiWorker, AnUndecodableTaskIsAFailedResultNamingTheRank) {
@@ -160,7 +160,7 @@ TEST_F(MpiFarm, TheFactoryChoosesTheFarmAndCountsEveryProcess) {
 TEST_F(MpiFarm, GivesTheSerialEvaluatorsResultsBitForBitWhateverTheTasksPerWorker) {
   const JobParams job = small_job();
   const std::vector<EvaluationTask> tasks = first_tasks(job);
-  SerialEvaluator serial(job.world, guards_of(job));
+  SerialEvaluator serial(job.world, job.guards);
   const Results expected = evaluate_all(serial, tasks);
   for (int tasks_per_worker : {1, 2, 5}) {
     MpiEvaluator farm(
@@ -177,7 +177,7 @@ TEST_F(MpiFarm, ABadGenomeAmongGoodOnesComesBackFailedAndTheOthersAsUsual) {
   const JobParams job = small_job();
   std::vector<EvaluationTask> tasks = first_tasks(job);
   tasks.at(3).genome = not_fitting_the_world(tasks.at(3).genome);
-  SerialEvaluator serial(job.world, guards_of(job));
+  SerialEvaluator serial(job.world, job.guards);
   MpiEvaluator farm(world(), job, [] { return false; });
   const Results got = evaluate_all(farm, tasks);
   ASSERT_EQ(got.size(), tasks.size());
@@ -217,7 +217,7 @@ TEST_F(MpiFarm, TheJobsStepBudgetFailsLongerEvaluationsWithTheReasonAsSerialDoes
   JobParams job = small_job();
   job.guards.max_steps = 100;  // generation 0's seeds live far longer
   const std::vector<EvaluationTask> tasks = first_tasks(job);
-  SerialEvaluator serial(job.world, guards_of(job));
+  SerialEvaluator serial(job.world, job.guards);
   MpiEvaluator farm(world(), job, [] { return false; });
   const Results got = evaluate_all(farm, tasks);
   ASSERT_EQ(got.size(), tasks.size());
@@ -232,9 +232,9 @@ TEST_F(MpiFarm, TheJobsStepBudgetFailsLongerEvaluationsWithTheReasonAsSerialDoes
 
 TEST_F(MpiFarm, TheJobsWallClockBudgetFailsLongerEvaluationsAndLeavesTheOthersExact) {
   JobParams job = small_job();
-  job.world.world.duration = 200.0;  // a quiescent seed lives 41.7 time units: 6255 steps
+  job.world.simulation.duration = 200.0;  // a quiescent seed lives 41.7 time units: 6255 steps
   const std::vector<EvaluationTask> tasks = first_tasks(job);
-  SerialEvaluator unguarded(job.world, guards_of(job));
+  SerialEvaluator unguarded(job.world, job.guards);
   const Results expected = evaluate_all(unguarded, tasks);
   job.guards.wall_seconds = 0.001;  // a budget every long evaluation exceeds
   MpiEvaluator farm(world(), job, [] { return false; });
@@ -257,7 +257,7 @@ TEST_F(MpiFarm, AGenomeWhoseStateTurnsNaNIsAFailedResultNamingTheNumericalError)
   std::vector<EvaluationTask> tasks = first_tasks(job);
   EvaluationTask& poisoned = tasks.at(10);  // an nm2 genome: its descriptor's dimension is 5 x D²
   poisoned.genome.beta = std::numeric_limits<double>::quiet_NaN();
-  SerialEvaluator serial(job.world, guards_of(job));
+  SerialEvaluator serial(job.world, job.guards);
   MpiEvaluator farm(world(), job, [] { return false; });
   const Results got = evaluate_all(farm, tasks);
   ASSERT_EQ(got.size(), tasks.size());
@@ -342,7 +342,7 @@ TEST_F(MpiFarm, AStopGivesUpWaitingAndTheWorkersServeTheNextJob) {
     EXPECT_FALSE(farm.next_result().has_value());
     EXPECT_GT(farm.in_flight(), 0u);
   }  // destroyed with tasks in flight: their results are drained
-  SerialEvaluator serial(job.world, guards_of(job));
+  SerialEvaluator serial(job.world, job.guards);
   MpiEvaluator next(world(), job, [] { return false; });
   EXPECT_EQ(evaluate_all(next, tasks), evaluate_all(serial, tasks));
 }

@@ -511,7 +511,7 @@ TEST_F(Resume, OtherParametersThanTheJobOrACheckpointWasMadeWithAreRefusedByName
   const fs::path newest = list_checkpoints(dir() / "checkpoints" / "nm0-1").back().path;
   Checkpoint checkpoint = read_checkpoint(newest);
   JobParams other = job_from_json(checkpoint.job_json);
-  other.world.world.seed += 1;
+  other.world.simulation.seed += 1;
   checkpoint.job_json = job_to_json(other);
   write_checkpoint(newest, checkpoint);
   const Outcome refused = resume();

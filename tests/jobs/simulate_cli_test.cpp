@@ -86,7 +86,7 @@ struct Direct {
 Direct direct(const std::string& genome_path, const ResolvedJob& resolved) {
   const JobParams& p = resolved.params;
   const Genome genome = load_genome(genome_path, p.world.grn).genome;
-  return {p, simulate(p.world, genome, nullptr, {p.guards.max_steps, p.guards.wall_seconds})};
+  return {p, simulate(p.world, genome, nullptr, p.guards)};
 }
 
 nlohmann::json parsed(const Outcome& outcome) {

@@ -46,9 +46,9 @@ Ending in_child(Body body) {
 TEST(StopSignal, TheFirstSignalOnlySetsTheFlagThatTheEvaluationPolls) {
   const Ending e = in_child([] {
     install_stop_signals(SecondSignal::exits_now);
-    if (stop_requested() || *stop_flag() != 0) _exit(3);
+    if (stop_requested() || stop_flag()->load()) _exit(3);
     std::raise(SIGUSR1);
-    if (!stop_requested() || stop_signal() != SIGUSR1 || *stop_flag() != SIGUSR1) _exit(4);
+    if (!stop_requested() || stop_signal() != SIGUSR1 || !stop_flag()->load()) _exit(4);
   });
   EXPECT_EQ(e.status, 0);
   EXPECT_EQ(e.err, "");

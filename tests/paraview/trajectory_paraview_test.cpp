@@ -35,8 +35,8 @@ std::string text_of(const std::filesystem::path& path) {
 // Records a growing organism's trajectory in `dir`; returns the .h5 file's absolute path.
 std::filesystem::path record_growing_organism(const test::TempDirectory& dir) {
   JobParams job = job_params(Preset::paper);
-  job.world.world.duration = 12;
-  job.world.world.max_cells = 20;
+  job.world.simulation.duration = 12;
+  job.world.simulation.max_cells = 20;
   const Genome genome = test::genome_favouring({Output::d0}, job.world.grn);
   const TrajectoryInfo info{
       job_to_json(job), genome_to_json(genome), "nm0-1", 0, GenomeId{1}, 12.0, "test"};
