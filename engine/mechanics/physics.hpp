@@ -20,10 +20,16 @@ class Physics {
   // The cells were compacted with `keep` (see ContactSearch::remove_cells).
   void remove_cells(const std::vector<std::uint8_t>& keep) { search_.remove_cells(keep); }
 
-  // The contacts of every cell in the last contact search, before its new contacts were
-  // appended (ContactSearch::adjacency); the contacts from adjacency_contacts() on are not in it.
-  const ContactAdjacency& adjacency() const { return search_.adjacency(); }
-  std::size_t adjacency_contacts() const { return search_.adjacency_contacts(); }
+  // The contacts of each cell: contacts[0, covered) are listed in `adjacency`, the later ones
+  // (appended since it was built) are not.
+  struct CellContacts {
+    const ContactAdjacency& adjacency;
+    std::size_t covered;
+  };
+  // The contacts of each of `cells` cells: the last contact search's adjacency while it still
+  // describes them and `contacts`, else one built here over all of them. Valid while neither
+  // changes.
+  CellContacts contacts_of_cells(const std::vector<Contact>& contacts, std::size_t cells);
 
   // Only the search for new contacts (e.g. after cells were placed by hand).
   void find_new_contacts(const WorldParams& params, const CellStore& cells,
@@ -32,7 +38,8 @@ class Physics {
   }
 
  private:
-  ContactSearch search_;  // reusable scratch: the grid and adjacency
+  ContactSearch search_;      // reusable scratch: the grid and adjacency
+  ContactAdjacency rebuilt_;  // when the search's adjacency no longer matches
 };
 
 // Throws NumericalError naming the first cell whose state is not finite.

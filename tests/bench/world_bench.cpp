@@ -1,5 +1,5 @@
 // Benchmark of the whole world step (issue "Engine: the sea world"): ns per cell-step of
-// World::step (sensing, energy, morphogens, GRN, physics, behaviour) with a real organism of
+// the world step (sensing, energy, morphogens, GRN, physics, behaviour) with a real organism of
 // about 250, 500 and 1000 cells. Goal: <= 600 ns per cell-step at 1000 cells (at least <= 1500).
 #include <benchmark/benchmark.h>
 

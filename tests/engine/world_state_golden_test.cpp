@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <span>
 #include <type_traits>
 #include <vector>
 
@@ -47,19 +48,21 @@ class StateHash {
   std::uint64_t h_ = 0;
 };
 
-void add_world(StateHash& h, const World& world) {
-  CellStore cells = world.cells();  // for_each_array visits mutable arrays: hash a copy
-  cells.for_each_array([&](const auto& array) { h.add_array(array); });
-  CellBiology bio = world.biology();
-  bio.for_each_array([&](const auto& array) { h.add_array(array); });
-  h.add_array(world.contacts());
-  const std::size_t n = world.cell_count();
-  if (n > 0)
-    h.add_bytes(world.concentrations(0),
-                n * static_cast<std::size_t>(world.network().protein_count()) * sizeof(double));
-  for (const NutrientSource& s : world.sources()) h.add_bytes(&s.content, sizeof s.content);
-  const double clock = world.clock();
-  h.add_bytes(&clock, sizeof clock);
+// The state as the goldens were made: every array that WorldState::for_each_array visits, but of
+// the sources only their contents (nothing else of a source changes) and of the concentrations
+// nothing when there are no cells; then the clock.
+void add_state(StateHash& h, const WorldState& state) {
+  WorldState copy = state;  // for_each_array visits mutable arrays: hash a copy
+  copy.for_each_array([&]<class Array>(const Array& array) {
+    if constexpr (std::is_same_v<Array, std::vector<NutrientSource>>) {
+      for (const NutrientSource& s : array) h.add_bytes(&s.content, sizeof s.content);
+    } else if constexpr (std::is_same_v<Array, std::span<double>>) {
+      if (!array.empty()) h.add_bytes(array.data(), array.size_bytes());
+    } else {
+      h.add_array(array);
+    }
+  });
+  h.add_bytes(&state.clock, sizeof state.clock);
 }
 
 struct Trajectory {
@@ -68,15 +71,18 @@ struct Trajectory {
   std::size_t max_cells;
 };
 
-// Steps until the organism dies out, passes `cell_cap` cells or `step_cap` steps.
-Trajectory run(const WorldParams& params, const Genome& genome, std::size_t cell_cap,
-               int step_cap) {
+// Steps until the organism dies out, passes `cell_cap` cells or `step_cap` steps; with
+// `fresh_scratch_every` = K > 0, the scratch is thrown away before every K-th step.
+Trajectory run(const WorldParams& params, const Genome& genome, std::size_t cell_cap, int step_cap,
+               int fresh_scratch_every = 0) {
   World world(params, genome);
   StateHash h;
   std::size_t max_cells = world.cell_count();
   while (world.cell_count() > 0 && world.cell_count() <= cell_cap && world.steps() < step_cap) {
+    if (fresh_scratch_every > 0 && world.steps() % fresh_scratch_every == 0)
+      world.scratch = WorldScratch(world.model);
     world.step();
-    add_world(h, world);
+    add_state(h, world.state);
     max_cells = std::max(max_cells, world.cell_count());
   }
   return {h.value(), world.steps(), max_cells};
@@ -125,18 +131,31 @@ constexpr Case kCases[] = {
     {"original_2016_draw_5", Preset::original_2016, 5, 1, 300, 3000, 0xf258a46be91d7f22ULL},
 };
 
+Trajectory run_case(const Case& c, int fresh_scratch_every = 0) {
+  WorldParams params = world_params(c.preset);
+  params.simulation.noise_keying = c.keying;
+  RandomGenomeShape shape;
+  shape.regulatory = c.regulatory;
+  const Genome genome = drawn_genome(c.draw, params.grn, shape);
+  return run(params, genome, c.cell_cap, c.step_cap, fresh_scratch_every);
+}
+
 TEST(WorldStateGolden, EveryStepOfEveryCaseHasItsGoldenHash) {
   for (const Case& c : kCases) {
     SCOPED_TRACE(c.name);
-    WorldParams params = world_params(c.preset);
-    params.simulation.noise_keying = c.keying;
-    RandomGenomeShape shape;
-    shape.regulatory = c.regulatory;
-    const Genome genome = drawn_genome(c.draw, params.grn, shape);
-    const Trajectory t = run(params, genome, c.cell_cap, c.step_cap);
+    const Trajectory t = run_case(c);
     std::printf("%-32s steps %6d  max cells %5zu  hash 0x%016llxULL\n", c.name, t.steps,
                 t.max_cells, static_cast<unsigned long long>(t.hash));
     EXPECT_EQ(t.hash, c.golden);
+  }
+}
+
+// The scratch holds nothing the results depend on: thrown away every 7 steps (at every phase of
+// the morphogen refresh and of the contact search's rebuilds), every hash is the same.
+TEST(WorldStateGolden, AFreshScratchEverySevenStepsChangesNoHash) {
+  for (const Case& c : kCases) {
+    SCOPED_TRACE(c.name);
+    EXPECT_EQ(run_case(c, 7).hash, c.golden);
   }
 }
 
