@@ -39,17 +39,6 @@ void Physics::step(const WorldParams& params, CellStore& cells, std::vector<Cont
   search_.find_new_contacts(cells, contacts, params);
 }
 
-Physics::CellContacts Physics::contacts_of_cells(const std::vector<Contact>& contacts,
-                                                 std::size_t cells) {
-  const ContactAdjacency& found = search_.adjacency();
-  const std::size_t covered = search_.adjacency_contacts();
-  if (found.offset.size() == cells + 1 && covered <= contacts.size() &&
-      found.contact.size() == 2 * covered)
-    return {found, covered};
-  rebuilt_.rebuild(contacts, cells);
-  return {rebuilt_, contacts.size()};
-}
-
 void check_finite(const CellStore& cells) {
   for (std::size_t i = 0; i < cells.size(); ++i) {
     if (!cells.position[i].allFinite() || !cells.velocity[i].allFinite() ||

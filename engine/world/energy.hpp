@@ -8,9 +8,9 @@
 #include "engine/core/world_params.hpp"
 #include "engine/mechanics/cell_store.hpp"
 #include "engine/mechanics/contact.hpp"
+#include "engine/world/absorption_candidates.hpp"
 #include "engine/world/cell_biology.hpp"
-#include "engine/world/nutrient_sources.hpp"
-#include "engine/world/source_index.hpp"
+#include "engine/world/nutrient_source.hpp"
 
 namespace benthic {
 
@@ -23,41 +23,14 @@ T darcy_transfer(const EnergyParams& params, double dt, double area, T dp, doubl
          T(std::max(1.0, params.viscosity * std::max(1.0, length)));
 }
 
-// Reusable scratch of absorb_energy: the sources that may reach a group of cells and, per
-// source, kept current as cells drain it, its content ratio C_t / C_t0, its largest offer C_t r
-// and the squared distance from a group's box beyond which it offers nothing.
-struct AbsorptionScratch {
-  std::vector<std::uint32_t> candidates;
-  std::vector<double> ratio, peak, limit;
-  // What they were derived from: the sources as they were, and the reach.
-  std::vector<NutrientSource> derived_from;
-  double reach2 = 0, inverse = 0;
-  bool reach_exponent_one = false;
-  SourceIndex index;  // the sources that may reach a group's box
-  // The sources the last call drained, each once, in the order of their first draining.
-  std::vector<std::uint32_t> drained;
-  std::vector<std::uint8_t> drained_mark;  // per source: in `drained`
-  // When all cells form one group: the sources that may reach the box [kept_lo, kept_hi] around
-  // it (valid while kept_valid), with kept_mark per source, from which its candidates are taken
-  // while its box stays inside.
-  bool kept_valid = false;
-  Vec3 kept_lo = Vec3::Zero(), kept_hi = Vec3::Zero();
-  std::vector<std::uint32_t> kept;
-  std::vector<std::uint8_t> kept_mark;
-};
-
-// What changed the sources since the last call with a scratch.
-enum class SourceChanges {
-  unknown,          // anything: every source is compared with what the scratch derived it from
-  only_absorption,  // nothing but that call (whose drains the scratch followed): none compared
-};
-
-// Cell by cell in creation order: light while sensed > level, then nutrient from each source in
-// order whose available nutrient at the cell's centre exceeds its level (drained at once).
+// SPEC §4, cell by cell in creation order: light while the sensed light exceeds the level, then
+// nutrient from each source in order whose available nutrient at the cell's centre exceeds the
+// level (drained at once). `candidates` says which sources are worth testing; `changes` what
+// changed the sources since its last call.
 void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiology& bio,
-                   std::vector<NutrientSource>& sources, AbsorptionScratch& scratch,
+                   std::vector<NutrientSource>& sources, AbsorptionCandidates& candidates,
                    SourceChanges changes = SourceChanges::unknown);
-// The same with its own scratch.
+// The same with candidates of its own.
 void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiology& bio,
                    std::vector<NutrientSource>& sources);
 

@@ -25,7 +25,7 @@ struct WorldScratch {
   std::vector<std::uint32_t> unseen_drains;  // sources drained since the field's last update
   MorphogenField morphogens;
   LightScratch light;
-  AbsorptionScratch absorption;
+  AbsorptionCandidates absorption;
   std::vector<std::size_t> due;    // cells whose morphogen refresh is due
   std::vector<std::uint8_t> keep;  // per cell: alive after the behaviour phase
 };

@@ -66,8 +66,8 @@ void transfer_energy(const WorldModel& model, WorldState& state, WorldScratch& s
   // hears of the sources it drained.
   absorb_energy(model.params, state.cells, state.biology, state.sources, scratch.absorption,
                 SourceChanges::only_absorption);
-  scratch.unseen_drains.insert(scratch.unseen_drains.end(), scratch.absorption.drained.begin(),
-                               scratch.absorption.drained.end());
+  const std::span<const std::uint32_t> drained = scratch.absorption.drained();
+  scratch.unseen_drains.insert(scratch.unseen_drains.end(), drained.begin(), drained.end());
   exchange_energy(model.params, state.contacts, state.biology);
 }
 

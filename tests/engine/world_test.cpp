@@ -128,8 +128,8 @@ TEST(Energy, SourceLosesExactlyWhatTheCellGains) {
 
 TEST(Energy, AbsorptionTrustingItsOwnDrainsEqualsComparingEverySource) {
   // A few cells (one group, whose sources are kept from call to call) drift and absorb; with
-  // SourceChanges::only_absorption the scratch compares no source, and a fresh scratch per call
-  // (every source derived anew) must give the same bits.
+  // SourceChanges::only_absorption the candidates compare no source, and fresh candidates per
+  // call (every source derived anew) must give the same bits.
   const WorldParams params = world_params(Preset::paper);
   CellStore cells;
   CellBiology bio, bio_fresh;
@@ -141,16 +141,17 @@ TEST(Energy, AbsorptionTrustingItsOwnDrainsEqualsComparingEverySource) {
   }
   auto sources = generate_nutrient_sources(params);
   auto sources_fresh = sources;
-  AbsorptionScratch scratch;
+  AbsorptionCandidates candidates;
   std::set<std::uint32_t> drained;
   for (int step = 0; step < 300; ++step) {
     for (std::size_t i = 0; i < cells.size(); ++i) {
       cells.position[i] += Vec3{step % 40 == 0 ? 50.0 : 0.5, -0.3, 0.2 * static_cast<double>(i)};
       bio.nutrient[i] = bio_fresh.nutrient[i] = 0.01 * (step % 5);  // keeps them absorbing
     }
-    absorb_energy(params, cells, bio, sources, scratch, SourceChanges::only_absorption);
+    absorb_energy(params, cells, bio, sources, candidates, SourceChanges::only_absorption);
     absorb_energy(params, cells, bio_fresh, sources_fresh);
-    drained.insert(scratch.drained.begin(), scratch.drained.end());
+    const std::span<const std::uint32_t> just_drained = candidates.drained();
+    drained.insert(just_drained.begin(), just_drained.end());
     for (std::size_t i = 0; i < cells.size(); ++i)
       ASSERT_EQ(bio.nutrient[i], bio_fresh.nutrient[i]) << "step " << step << ", cell " << i;
     for (std::size_t k = 0; k < sources.size(); ++k)
