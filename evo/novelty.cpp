@@ -1,7 +1,10 @@
 #include "evo/novelty.hpp"
 
+#include "evo/descriptor_distance.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -12,37 +15,33 @@ namespace {
 // stay in cache against each archive entry.
 constexpr std::size_t kScoringBlock = 16;
 
-// Four independent sums in a fixed order: faster than one chain, and the same bits everywhere.
-double squared_distance(const double* a, const double* b, std::size_t n) {
-  double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
-  std::size_t i = 0;
-  for (; i + 4 <= n; i += 4) {
-    const double d0 = a[i] - b[i], d1 = a[i + 1] - b[i + 1], d2 = a[i + 2] - b[i + 2],
-                 d3 = a[i + 3] - b[i + 3];
-    s0 += d0 * d0;
-    s1 += d1 * d1;
-    s2 += d2 * d2;
-    s3 += d3 * d3;
+// The k smallest squared distances seen so far, in increasing order. Which of several equal
+// values is kept cannot matter: the result is the values' multiset.
+class NearestSquares {
+ public:
+  explicit NearestSquares(std::size_t k) : k_(k) { kept_.reserve(k); }
+  // A candidate larger than this cannot enter: the bound for squared_distance_within.
+  double bound() const {
+    if (k_ == 0) return -std::numeric_limits<double>::infinity();  // nothing can enter
+    return kept_.size() < k_ ? std::numeric_limits<double>::infinity() : kept_.back();
   }
-  for (; i < n; ++i) {
-    const double d = a[i] - b[i];
-    s0 += d * d;
+  void offer(double squared) {
+    if (k_ == 0 || !(squared < bound())) return;
+    if (kept_.size() == k_) kept_.pop_back();
+    kept_.insert(std::upper_bound(kept_.begin(), kept_.end(), squared), squared);
   }
-  return (s0 + s1) + (s2 + s3);
-}
+  // The mean of the square roots, summed in increasing order (0 with no candidate).
+  double mean_root() const {
+    if (kept_.empty()) return 0.0;
+    double sum = 0.0;
+    for (const double squared : kept_) sum += std::sqrt(squared);
+    return sum / static_cast<double>(kept_.size());
+  }
 
-// Mean of the square roots of the k smallest of `squared` (reordered in place). The square root is
-// monotonic, so the k smallest squared distances give the k nearest neighbours.
-double mean_of_k_smallest_roots(std::span<double> squared, int k) {
-  const std::size_t count = std::min(squared.size(), static_cast<std::size_t>(std::max(0, k)));
-  if (count == 0) return 0.0;
-  std::nth_element(squared.begin(), squared.begin() + static_cast<std::ptrdiff_t>(count - 1),
-                   squared.end());
-  std::sort(squared.begin(), squared.begin() + static_cast<std::ptrdiff_t>(count));
-  double sum = 0.0;
-  for (std::size_t i = 0; i < count; ++i) sum += std::sqrt(squared[i]);
-  return sum / static_cast<double>(count);
-}
+ private:
+  std::size_t k_;
+  std::vector<double> kept_;
+};
 
 std::size_t common_dimension(const NoveltyArchive& archive,
                              std::span<const std::span<const double>> population) {
@@ -78,32 +77,32 @@ std::vector<double> novelty_scores(const NoveltyArchive& archive,
                                    std::span<const std::span<const double>> population, int k,
                                    bool self_neighbour) {
   const std::size_t dimension = common_dimension(archive, population);
-  const std::size_t n = population.size(), archived = archive.size(), row = archived + n;
+  const std::size_t n = population.size(), archived = archive.size();
+  const std::size_t kept = static_cast<std::size_t>(std::max(0, k));
 
-  // The population's own distances, computed once for both members of each pair.
-  std::vector<double> among(n * n, 0.0);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j)
-      among[i * n + j] = among[j * n + i] =
+  // The population's own distances first, computed once for both members of each pair: they
+  // give every member a bound before the archive is streamed.
+  std::vector<NearestSquares> nearest(n, NearestSquares(kept));
+  for (std::size_t i = 0; i < n; ++i) {
+    if (self_neighbour) nearest[i].offer(0.0);
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const double squared =
           squared_distance(population[i].data(), population[j].data(), dimension);
-
-  std::vector<double> novelty(n, 0.0);
-  std::vector<double> rows(kScoringBlock * row);
+      nearest[i].offer(squared);
+      nearest[j].offer(squared);
+    }
+  }
   for (std::size_t first = 0; first < n; first += kScoringBlock) {
     const std::size_t last = std::min(n, first + kScoringBlock);
     for (std::size_t a = 0; a < archived; ++a) {
       const double* entry = archive.entry(a).descriptor.data();
       for (std::size_t i = first; i < last; ++i)
-        rows[(i - first) * row + a] = squared_distance(population[i].data(), entry, dimension);
-    }
-    for (std::size_t i = first; i < last; ++i) {
-      double* r = rows.data() + (i - first) * row;
-      std::copy_n(among.data() + i * n, n, r + archived);
-      std::size_t candidates = row;
-      if (!self_neighbour) std::swap(r[archived + i], r[--candidates]);  // drop itself
-      novelty[i] = mean_of_k_smallest_roots(std::span<double>(r, candidates), k);
+        nearest[i].offer(
+            squared_distance_within(population[i].data(), entry, dimension, nearest[i].bound()));
     }
   }
+  std::vector<double> novelty(n);
+  for (std::size_t i = 0; i < n; ++i) novelty[i] = nearest[i].mean_root();
   return novelty;
 }
 

@@ -1,12 +1,14 @@
 // Novelty search (SPEC.md §7, "Novelty"; Lehman & Stanley 2008): an archive of past behaviours
 // that is never pruned, and the novelty of a population's members against it.
 //
-// Cost of scoring a population of P against an archive of A entries of dimension D:
+// Cost of scoring a population of P against an archive of A entries of dimension D: at most
 // P·(A + P)·D multiply-adds for the distances (about 4·10⁹ for P = 200, A = 10⁴ and Nm2's
-// D = 2000: a few seconds on one core) plus an O(A + P) selection per individual. The population
-// is scored in blocks so that the archive is streamed from memory once per block rather than once
-// per individual; scratch memory is O(block·(A + P) + P²). The archive holds A·D doubles
-// (160 MB at A = 10⁴, D = 2000).
+// D = 2000: a few seconds on one core). Each member keeps its k nearest so far, and a distance
+// to an archive entry stops as soon as its partial sum exceeds the k-th of them
+// (evo/descriptor_distance.hpp): the same bits as computing every distance in full, at a
+// fraction of the cost once the archive holds neighbours near every member. The population is
+// scored in blocks so that the archive is streamed from memory once per block rather than once
+// per individual. The archive holds A·D doubles (160 MB at A = 10⁴, D = 2000).
 #pragma once
 
 #include <cstddef>

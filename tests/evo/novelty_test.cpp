@@ -7,9 +7,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "engine/core/random.hpp"
+#include "engine/core/same_bits.hpp"
+#include "evo/descriptor_distance.hpp"
+#include "tests/evo/descriptor_samples.hpp"
 
 namespace benthic {
 namespace {
@@ -81,6 +85,67 @@ TEST(Novelty, EqualsTheBruteForceMeanOfTheKNearestDistances) {
 TEST(Novelty, EqualsTheBruteForceForLargeDescriptorsAndSeveralScoringBlocks) {
   // 2003 dimensions exercise the four-way sum's tail; 41 individuals span three blocks.
   expect_matches_brute_force(60, 41, 2003, 15);
+}
+
+// Every squared distance in full (the same four-way sums), the k smallest in increasing order:
+// what the scoring computed before it stopped distances early. Must agree to the bit.
+std::vector<double> novelty_from_every_distance(const Descriptors& archive,
+                                                const Descriptors& population, int k,
+                                                bool self_neighbour) {
+  std::vector<double> novelty;
+  for (std::size_t i = 0; i < population.size(); ++i) {
+    std::vector<double> squared;
+    const std::size_t n = population[i].size();
+    for (const auto& entry : archive)
+      squared.push_back(squared_distance(population[i].data(), entry.data(), n));
+    for (std::size_t j = 0; j < population.size(); ++j)
+      if (j != i || self_neighbour)
+        squared.push_back(j == i ? 0.0
+                                 : squared_distance(population[std::min(i, j)].data(),
+                                                    population[std::max(i, j)].data(), n));
+    std::sort(squared.begin(), squared.end());
+    const std::size_t count = std::min(squared.size(), static_cast<std::size_t>(std::max(0, k)));
+    double sum = 0;
+    for (std::size_t j = 0; j < count; ++j) sum += std::sqrt(squared[j]);
+    novelty.push_back(count == 0 ? 0.0 : sum / static_cast<double>(count));
+  }
+  return novelty;
+}
+
+void expect_bits_of_every_distance(const Descriptors& a, const Descriptors& p, int k) {
+  const NoveltyArchive archive = archive_of(a);
+  for (const bool self : {false, true}) {
+    const std::vector<double> scored = novelty_scores(archive, views(p), k, self);
+    const std::vector<double> full = novelty_from_every_distance(a, p, k, self);
+    ASSERT_EQ(scored.size(), full.size());
+    for (std::size_t i = 0; i < scored.size(); ++i)
+      EXPECT_TRUE(same_bits(scored[i], full[i]))
+          << "individual " << i << " self " << self << ": " << scored[i] << " vs " << full[i];
+  }
+}
+
+TEST(Novelty, StoppingDistancesEarlyGivesTheBitsOfEveryDistanceInFull) {
+  for (const int k : {0, 1, 3, 15, 200}) {
+    expect_bits_of_every_distance(image_descriptors(300, 11), image_descriptors(40, 12), k);
+    expect_bits_of_every_distance(random_descriptors(90, 2003, 13),
+                                  random_descriptors(20, 2003, 14), k);
+    expect_bits_of_every_distance(random_descriptors(90, 3, 15), random_descriptors(20, 3, 16), k);
+  }
+  // Duplicates everywhere: every candidate ties with many others.
+  const Descriptors same(50, image_descriptors(1, 17)[0]);
+  expect_bits_of_every_distance(same, Descriptors(10, same[0]), 15);
+}
+
+TEST(DescriptorDistance, StopsOnlyWhenTheDistanceExceedsTheBound) {
+  const Descriptors d = random_descriptors(2, 2000, 18);
+  const double full = squared_distance(d[0].data(), d[1].data(), 2000);
+  ASSERT_GT(full, 0.0);
+  // At the bound, or above it: the distance itself, to the bit.
+  EXPECT_TRUE(same_bits(squared_distance_within(d[0].data(), d[1].data(), 2000, full), full));
+  EXPECT_TRUE(same_bits(squared_distance_within(d[0].data(), d[1].data(), 2000, 2 * full), full));
+  // Far below it: stopped (the partial sum of the first 1,984 values already exceeds it).
+  EXPECT_EQ(squared_distance_within(d[0].data(), d[1].data(), 2000, full / 2),
+            std::numeric_limits<double>::infinity());
 }
 
 TEST(Novelty, OneDimensionalExampleByHand) {
