@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 #include "evo/condition.hpp"
@@ -11,6 +13,13 @@
 
 namespace benthic {
 namespace {
+
+// A number as short as it reads: 82.5, not 82.500000.
+std::string shortest_text(double value) {
+  std::ostringstream text;
+  text << std::setprecision(4) << value;
+  return text.str();
+}
 
 constexpr int kTail = 5;  // generations whose mean stands for the generations past a pilot
 // Bytes of one stored individual row besides its descriptor, and of one live cell in a worker
@@ -51,7 +60,7 @@ EvaluationTimeModel default_time_model(const JobParams& job) {
   m.bytes_per_row = 0;  // from the descriptor dimension, in plan_job
   m.source =
       "default model: 5 ms per evaluation at generation 0, 20 ms more per generation, at most " +
-      std::to_string(m.max_seconds) + " s (a guess; measure a pilot and use --from)";
+      shortest_text(m.max_seconds) + " s (a guess; measure a pilot and use --from)";
   return m;
 }
 
