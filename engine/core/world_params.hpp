@@ -22,6 +22,15 @@ inline constexpr EnumNames<NoiseKeying, 2> enum_names(NoiseKeying) {
   return {{{"birth_position", NoiseKeying::birth_position}, {"genome", NoiseKeying::genome}}};
 }
 
+// Which cells' birth_position seeds world.noise_seed is added to (SPEC 8): every cell's (the
+// seed's and each daughter's trunc(x y + z)), or the seed cell's alone, as the 2016 program was
+// reseeded for tests/data/reference-2016/reseeded_outcomes.csv (its daughters kept their
+// position seeds, and so the draws of the default run wherever they were born at its places).
+enum class NoiseSeedScope { every_cell, seed_cell };
+inline constexpr EnumNames<NoiseSeedScope, 2> enum_names(NoiseSeedScope) {
+  return {{{"every_cell", NoiseSeedScope::every_cell}, {"seed_cell", NoiseSeedScope::seed_cell}}};
+}
+
 // [world]: time, stop conditions, the seed cell, the cells' noise (SPEC §1, §2.1, §8).
 struct TimeParams {
   double dt = 1.0 / 150.0;        // time step
@@ -37,6 +46,7 @@ struct TimeParams {
   // random numbers; the paper's figures were made so). `genome` gives each genome its own.
   NoiseKeying noise_keying = NoiseKeying::birth_position;
   std::int64_t noise_seed = 0;  // added to every cell's noise seed; 0 is the 2016 draw
+  NoiseSeedScope noise_seed_scope = NoiseSeedScope::every_cell;  // birth_position only
   // Evolution's evaluations take the median survival over this many draws, noise seeds
   // noise_seed .. noise_seed + draws - 1 (a robustness study; 1 = one draw, as in the paper).
   int noise_draws = 1;
@@ -72,6 +82,11 @@ struct TimeParams {
                 "other draws (SPEC 8)",
                 "", 0, 4294967295.0},
       noise_seed);
+    v(ParamInfo{"noise_seed_scope",
+                "birth_position keying: every_cell adds noise_seed to every cell's seed, "
+                "seed_cell to the seed cell's alone (daughters keep trunc(x y + z), as the 2016 "
+                "program was reseeded for reseeded_outcomes.csv) (SPEC 8)"},
+      noise_seed_scope);
     v(ParamInfo{"noise_draws",
                 "an evaluation in evolution is the median survival over this many noise draws "
                 "(noise seeds noise_seed, noise_seed + 1, ...; descriptors of the median draw, "

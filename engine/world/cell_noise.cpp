@@ -30,7 +30,9 @@ CellNoise CellNoise::daughter(const NoiseOrigin& origin, CellId id, const Vec3& 
   if (origin.keying == NoiseKeying::genome) return seed_cell(origin, id);
   CellNoise noise;
   noise.keying_ = origin.keying;
-  noise.generator_.seed(birth_position_seed(birth_centre, origin.noise_seed));
+  const std::int64_t offset =
+      origin.noise_seed_scope == NoiseSeedScope::every_cell ? origin.noise_seed : 0;
+  noise.generator_.seed(birth_position_seed(birth_centre, offset));
   return noise;
 }
 

@@ -1,7 +1,8 @@
 // A cell's own source of random numbers: its growth noise and its random division axes
 // (SPEC.md §5.2, §8). Two rules, chosen by `world.noise_keying`:
 //  - birth_position (the 2016 program's, both presets' default): a std::mt19937 seeded from the
-//    cell's birth centre, trunc(x y + z) + noise_seed (the seed cell: noise_seed), drawn through
+//    cell's birth centre, trunc(x y + z) + noise_seed (the seed cell: noise_seed; with
+//    world.noise_seed_scope = seed_cell the daughters' seeds omit noise_seed), drawn through
 //    std::normal_distribution as libstdc++ computes it. Every genome whose cells are born at the
 //    same places meets the same draws: common random numbers across a population.
 //  - genome: a RandomStream keyed by (world seed, genome hash, cell id, noise seed), independent
@@ -25,6 +26,7 @@ struct NoiseOrigin {
   std::uint64_t world_seed = 0;
   std::uint64_t genome_hash = 0;
   std::int64_t noise_seed = 0;
+  NoiseSeedScope noise_seed_scope = NoiseSeedScope::every_cell;
 };
 
 // trunc(x y + z) as the 2016 code computed it (a double truncated toward zero to a 32-bit int;

@@ -107,7 +107,7 @@ Vec3 World::division_axis(std::size_t i) {
 
 NoiseOrigin World::noise_origin() const {
   return {params_.world.noise_keying, static_cast<std::uint64_t>(params_.world.seed), genome_hash_,
-          params_.world.noise_seed};
+          params_.world.noise_seed, params_.world.noise_seed_scope};
 }
 
 void World::behave() {

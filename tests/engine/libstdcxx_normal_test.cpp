@@ -96,5 +96,25 @@ TEST(CellNoise, GenomeKeyingDependsOnTheGenomeAndTheNoiseSeed) {
   EXPECT_EQ(va, again.growth(0, 1));
 }
 
+// world.noise_seed_scope = seed_cell: the seed cell is reseeded, a daughter keeps the seed of
+// her birth position alone, as the 2016 program was reseeded for reseeded_outcomes.csv.
+TEST(CellNoise, SeedCellScopeReseedsTheSeedCellOnly) {
+  NoiseOrigin every;
+  every.keying = NoiseKeying::birth_position;
+  every.noise_seed = 5;
+  NoiseOrigin only_seed = every;
+  only_seed.noise_seed_scope = NoiseSeedScope::seed_cell;
+  const Vec3 birth(10.2, -7.0, 3.0);
+  std::mt19937 seed_generator(5), unshifted(birth_position_seed(birth, 0)),
+      shifted(birth_position_seed(birth, 5));
+  std::normal_distribution<double> a(0.5, 0.25), b(0.5, 0.25), c(0.5, 0.25);
+  CellNoise seed = CellNoise::seed_cell(only_seed, CellId{0});
+  EXPECT_EQ(seed.growth(0.5, 0.25), a(seed_generator));
+  CellNoise daughter = CellNoise::daughter(only_seed, CellId{3}, birth);
+  EXPECT_EQ(daughter.growth(0.5, 0.25), b(unshifted));
+  CellNoise every_daughter = CellNoise::daughter(every, CellId{3}, birth);
+  EXPECT_EQ(every_daughter.growth(0.5, 0.25), c(shifted));
+}
+
 }  // namespace
 }  // namespace benthic

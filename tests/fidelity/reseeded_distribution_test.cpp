@@ -1,8 +1,12 @@
 // The 2016 program's outcomes over other draws (tests/data/reference-2016/reseeded_outcomes.csv:
-// each dividing genome with its stem cell's generator seeded 1 to 10) against benthic under
-// `original-2016` over noise seeds 1 to 10: two-sided Mann-Whitney on the survival times, which
-// must not tell the two programs apart. Six genomes are six tests: each p-value is adjusted by
-// Holm's method over the family and must stay >= 0.05; the raw p-values are printed (and
+// each dividing genome with its stem cell's generator seeded 1 to 10, its daughters' generators
+// seeded from their birth positions as in the default run) against benthic under
+// `original-2016` over noise seeds 1 to 10 reseeding the seed cell alone, as those runs did
+// (`world.noise_seed_scope = seed_cell`; reseeding every cell is another distribution: cap1010
+// reaches the light again in 27 % of 180 draws that way, 42 % this way): two-sided Mann-Whitney
+// on the survival times and on the largest cell counts, which must not tell the two programs
+// apart. Six genomes are six tests: each p-value is adjusted by Holm's method over the family
+// and must stay >= 0.05; the raw p-values are printed (and
 // reported in docs/reproduction.md). Constants are never tuned to pass it: a genome that fails
 // points to a rule that still differs.
 #include <gtest/gtest.h>
@@ -55,13 +59,14 @@ TEST(Reseeded2016, SurvivalOverTenDrawsIsIndistinguishableFromThe2016Program) {
   const auto reference = reseeded_outcomes();
   ASSERT_EQ(reference.size(), 6u);
   std::vector<std::string> names;
-  std::vector<double> p_survival;
+  std::vector<double> p_survival, p_cells;
   for (const auto& [name, theirs] : reference) {
     WorldParams params = world_params(Preset::original_2016);
     const Genome genome = load_genome(kReference + name + ".dna", params.grn).genome;
     Draws ours;
     for (int seed = 1; seed <= 10; ++seed) {
       params.world.noise_seed = seed;
+      params.world.noise_seed_scope = NoiseSeedScope::seed_cell;
       const SimulationResult r = simulate(params, genome);
       ours.survival.push_back(r.survival);
       ours.max_cells.push_back(r.max_cells);
@@ -75,12 +80,14 @@ TEST(Reseeded2016, SurvivalOverTenDrawsIsIndistinguishableFromThe2016Program) {
         median_of(ours.max_cells), median_of(theirs.max_cells), cells.p_value);
     names.push_back(name);
     p_survival.push_back(survival.p_value);
+    p_cells.push_back(cells.p_value);
   }
-  const std::vector<double> adjusted = holm_adjust(p_survival);
+  const std::vector<double> adjusted = holm_adjust(p_survival), cells = holm_adjust(p_cells);
   for (std::size_t i = 0; i < names.size(); ++i) {
-    std::printf("%-16s survival p = %.3f, Holm-adjusted over the six genomes %.3f\n",
-                names[i].c_str(), p_survival[i], adjusted[i]);
-    EXPECT_GE(adjusted[i], 0.05) << names[i];
+    std::printf("%-16s Holm-adjusted over the six genomes: survival p = %.3f, max cells p = %.3f\n",
+                names[i].c_str(), adjusted[i], cells[i]);
+    EXPECT_GE(adjusted[i], 0.05) << names[i] << " survival";
+    EXPECT_GE(cells[i], 0.05) << names[i] << " max cells";
   }
 }
 
