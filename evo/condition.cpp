@@ -1,51 +1,54 @@
 #include "evo/condition.hpp"
 
+#include <array>
 #include <stdexcept>
 
 namespace benthic {
+namespace {
 
-std::string_view descriptor_name(Descriptor descriptor) {
-  switch (descriptor) {
-    case Descriptor::nm0:
-      return "nm0";
-    case Descriptor::nm1:
-      return "nm1";
-    case Descriptor::nm2:
-      return "nm2";
-    case Descriptor::none:
-      break;
-  }
-  return "none";
+constexpr std::array<ConditionRow, 4> kConditions{{
+    {"survival", false, Descriptor::nm0, nullptr},
+    {"nm0", true, Descriptor::nm0, &NoveltyParams::nm0_threshold},
+    {"nm1", true, Descriptor::nm1, &NoveltyParams::nm1_threshold},
+    {"nm2", true, Descriptor::nm2, &NoveltyParams::nm2_threshold},
+}};
+
+}  // namespace
+
+std::span<const ConditionRow> condition_rows() {
+  return kConditions;
 }
 
-std::vector<double> descriptor_values(const Descriptors& measured, Descriptor which) {
-  switch (which) {
-    case Descriptor::nm0:
-      return {measured.nm0.begin(), measured.nm0.end()};
-    case Descriptor::nm1:
-      return {measured.nm1.begin(), measured.nm1.end()};
-    case Descriptor::nm2:
-      return measured.nm2;
-    case Descriptor::none:
-      break;
-  }
-  return {};
+const ConditionRow* find_condition(std::string_view name) {
+  for (const ConditionRow& row : kConditions)
+    if (row.name == name) return &row;
+  return nullptr;
+}
+
+std::string condition_names() {
+  std::string names;
+  for (const ConditionRow& row : kConditions)
+    names += (names.empty() ? "" : ", ") + std::string(row.name);
+  return names;
 }
 
 Condition parse_condition(std::string_view name, const NoveltyParams& novelty) {
-  auto novelty_condition = [&](Descriptor descriptor, double threshold) {
-    return Condition{
-        std::string(name), {Objective::survival, Objective::novelty}, descriptor, threshold};
-  };
-  if (name == "survival") return Condition{std::string(name), {Objective::survival}};
-  if (name == "nm0") return novelty_condition(Descriptor::nm0, novelty.nm0_threshold);
-  if (name == "nm1") return novelty_condition(Descriptor::nm1, novelty.nm1_threshold);
-  if (name == "nm2") return novelty_condition(Descriptor::nm2, novelty.nm2_threshold);
+  const ConditionRow* row = find_condition(name);
+  if (row == nullptr)
+    throw std::invalid_argument("unknown condition \"" + std::string(name) +
+                                "\"; valid conditions: " + condition_names());
+  Condition condition{std::string(name), {Objective::survival}, row->measured, 0.0, row->novelty};
+  if (row->novelty) {
+    condition.objectives.push_back(Objective::novelty);
+    condition.archive_threshold = novelty.*row->threshold;
+  }
+  return condition;
+}
 
-  std::string valid;
-  for (std::string_view n : kConditionNames) valid += (valid.empty() ? "" : ", ") + std::string(n);
-  throw std::invalid_argument("unknown condition \"" + std::string(name) +
-                              "\"; valid conditions: " + valid);
+std::size_t stored_descriptor_dimension(std::string_view condition,
+                                        const DescriptorParams& params) {
+  const ConditionRow* row = find_condition(condition);
+  return row == nullptr ? 0 : shape_of(row->measured).dimension(params);
 }
 
 }  // namespace benthic

@@ -19,7 +19,7 @@ Evaluation evaluate_one_draw(const WorldParams& world, const Genome& genome, Des
     const SimulationResult r =
         simulate(world, genome, nullptr, {guards.max_steps, guards.wall_seconds});
     e.seconds = r.wall_seconds;
-    e.descriptor = descriptor_values(r.descriptors, descriptor);
+    e.descriptor = shape_of(descriptor).values(r.descriptors);
     if (r.failed) {
       e.failed = true;
       e.failure_reason = r.failure;
@@ -28,16 +28,9 @@ Evaluation evaluate_one_draw(const WorldParams& world, const Genome& genome, Des
       e.survival = r.survival;
     }
   } catch (const std::exception& ex) {
-    // A genome that cannot even be simulated (e.g. it does not fit the world's GRN) still gets a
-    // descriptor of the right size, so that novelty can be scored for its run.
-    e.failed = true;
-    e.failure_reason = std::string("evaluation threw: ") + ex.what();
-    e.survival = 0.0;
-    Descriptors empty;
-    empty.nm2.assign(
-        static_cast<std::size_t>(5 * world.descriptors.image_size * world.descriptors.image_size),
-        0.0);
-    e.descriptor = descriptor_values(empty, descriptor);
+    // A genome that cannot even be simulated (e.g. it does not fit the world's GRN).
+    e = failed_evaluation(std::string("evaluation threw: ") + ex.what(),
+                          shape_of(descriptor).dimension(world.descriptors));
   }
   return e;
 }

@@ -18,6 +18,7 @@ struct EvaluationTask {
   GenomeId genome_id = kNoGenome;
   Genome genome;
   Descriptor descriptor = Descriptor::none;  // the descriptor the run's condition needs
+  std::size_t descriptor_dimension = 0;      // its values: a failed evaluation's zeros
 };
 
 struct EvaluationOutcome {

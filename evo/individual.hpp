@@ -44,6 +44,16 @@ struct Evaluation {
   friend bool operator==(const Evaluation&, const Evaluation&) = default;
 };
 
+// The one way a failed evaluation is made: survival 0, flagged with its reason, and a descriptor
+// of `descriptor_dimension` zeros, so that novelty can still be scored for its run.
+inline Evaluation failed_evaluation(std::string reason, std::size_t descriptor_dimension) {
+  Evaluation failed;
+  failed.failed = true;
+  failed.failure_reason = std::move(reason);
+  failed.descriptor.assign(descriptor_dimension, 0.0);
+  return failed;
+}
+
 struct Individual {
   GenomeId id = kNoGenome;
   Genome genome;

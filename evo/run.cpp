@@ -6,22 +6,24 @@
 
 namespace benthic {
 
-Run::Run(RunSpec spec, const EvoParams& params, int input_count)
+Run::Run(RunSpec spec, const EvoParams& params, const WorldParams& world)
     : spec_(std::move(spec)),
       params_(params),
-      condition_(parse_condition(spec_.condition, params.novelty)) {
+      condition_(parse_condition(spec_.condition, params.novelty)),
+      descriptor_dimension_(shape_of(condition_.descriptor).dimension(world.descriptors)) {
   NextPopulation first =
-      initial_population(input_count, params_.evolution, spec_.seed, GenomeId{1});
+      initial_population(world.input_count(), params_.evolution, spec_.seed, GenomeId{1});
   state_.population = std::move(first.individuals);
   state_.next_id = first.next_id;
   count_awaiting();
 }
 
-Run::Run(RunSpec spec, const EvoParams& params, RunState state)
+Run::Run(RunSpec spec, const EvoParams& params, const WorldParams& world, RunState state)
     : spec_(std::move(spec)),
       params_(params),
       condition_(parse_condition(spec_.condition, params.novelty)),
-      state_(std::move(state)) {
+      state_(std::move(state)),
+      descriptor_dimension_(shape_of(condition_.descriptor).dimension(world.descriptors)) {
   count_awaiting();
 }
 
@@ -31,15 +33,11 @@ void Run::count_awaiting() {
     if (ind.needs_evaluation && ind.result_source != ind.id) ++awaiting_;
 }
 
-Descriptor Run::descriptor() const {
-  return condition_.uses_novelty() ? condition_.descriptor : Descriptor::nm0;
-}
-
 std::vector<EvaluationTask> Run::pending_tasks() const {
   std::vector<EvaluationTask> tasks;
   for (const Individual& ind : state_.population)
     if (ind.needs_evaluation && ind.result_source != ind.id)
-      tasks.push_back({spec_.index, ind.id, ind.genome, descriptor()});
+      tasks.push_back({spec_.index, ind.id, ind.genome, descriptor(), descriptor_dimension_});
   return tasks;
 }
 

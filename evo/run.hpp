@@ -34,10 +34,11 @@ struct RunState {
 
 class Run {
  public:
-  // A new run at generation 0 (random genomes with `input_count` inputs).
-  Run(RunSpec spec, const EvoParams& params, int input_count);
+  // A new run at generation 0 (random genomes with the world's inputs). The world gives its
+  // tasks the dimension of their descriptor, for the evaluations that fail.
+  Run(RunSpec spec, const EvoParams& params, const WorldParams& world);
   // A run resumed from its state.
-  Run(RunSpec spec, const EvoParams& params, RunState state);
+  Run(RunSpec spec, const EvoParams& params, const WorldParams& world, RunState state);
 
   const RunSpec& spec() const { return spec_; }
   const Condition& condition() const { return condition_; }
@@ -61,9 +62,8 @@ class Run {
   // checkpoint).
   void advance();
 
-  // Which descriptor this run's evaluations must measure (Nm0 for the survival condition, so
-  // that every run stores a small behaviour summary).
-  Descriptor descriptor() const;
+  // Which descriptor this run's evaluations must measure (its condition's table row).
+  Descriptor descriptor() const { return condition_.descriptor; }
 
  private:
   void count_awaiting();
@@ -72,6 +72,7 @@ class Run {
   EvoParams params_;
   Condition condition_;
   RunState state_;
+  std::size_t descriptor_dimension_ = 0;
   std::size_t awaiting_ = 0;
 };
 

@@ -1,13 +1,10 @@
 #include "io/descriptor_names.hpp"
 
-#include <cmath>
-
 #include "engine/world/descriptors.hpp"
+#include "evo/condition.hpp"
 
 namespace benthic {
 namespace {
-
-constexpr std::size_t kSnapshotCount = kSnapshots;
 
 std::vector<std::string> generic(std::size_t dimension) {
   std::vector<std::string> names;
@@ -15,39 +12,22 @@ std::vector<std::string> generic(std::size_t dimension) {
   return names;
 }
 
+// The descriptor a run of `condition` stores, from the table of conditions (Nm0 for a condition
+// the table does not know, as files have always been read).
+const DescriptorShape& stored_shape(const std::string& condition) {
+  const ConditionRow* row = find_condition(condition);
+  return shape_of(row != nullptr ? row->measured : Descriptor::nm0);
+}
+
 }  // namespace
 
 std::string stored_descriptor_of(const std::string& condition) {
-  if (condition == "nm1" || condition == "nm2") return condition;
-  return "nm0";
+  return std::string(stored_shape(condition).name);
 }
 
 std::vector<std::string> descriptor_names(const std::string& condition, std::size_t dimension) {
-  const std::string which = stored_descriptor_of(condition);
-  if (which == "nm0") {
-    if (dimension != 3) return generic(dimension);
-    return {"nm0_survival", "nm0_max_cells", "nm0_lowest_centre"};
-  }
-  if (which == "nm1") {
-    if (dimension != 2 * kSnapshotCount) return generic(dimension);
-    std::vector<std::string> names;
-    for (std::size_t k = 0; k < kSnapshotCount; ++k) {
-      names.push_back("nm1_s" + std::to_string(k) + "_cells");
-      names.push_back("nm1_s" + std::to_string(k) + "_min_y");
-    }
-    return names;
-  }
-  const std::size_t pixels = dimension / kSnapshotCount;
-  const auto side = static_cast<std::size_t>(std::llround(std::sqrt(static_cast<double>(pixels))));
-  if (dimension == 0 || pixels * kSnapshotCount != dimension || side * side != pixels)
-    return generic(dimension);
-  std::vector<std::string> names;
-  for (std::size_t k = 0; k < kSnapshotCount; ++k)
-    for (std::size_t row = 0; row < side; ++row)
-      for (std::size_t column = 0; column < side; ++column)
-        names.push_back("nm2_s" + std::to_string(k) + "_r" + std::to_string(row) + "_c" +
-                        std::to_string(column));
-  return names;
+  std::vector<std::string> names = stored_shape(condition).value_names(dimension);
+  return names.empty() && dimension > 0 ? generic(dimension) : names;
 }
 
 }  // namespace benthic

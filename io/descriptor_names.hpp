@@ -7,7 +7,9 @@
 //   Nm2 (nm2): nm2_s<k>_r<row>_c<column>, snapshot by snapshot, each image row-major
 //
 // A function of the condition and the stored dimension only, so that files written before the
-// attribute existed get the same names.
+// attribute existed get the same names. The names themselves are the descriptor's own
+// (DescriptorShape::value_names, engine/world/descriptors.hpp), its choice the condition's table
+// row (evo/condition.hpp).
 #pragma once
 
 #include <cstddef>

@@ -4,9 +4,24 @@
 #include <cstdio>
 #include <set>
 
+#include "evo/condition.hpp"
 #include "io/toml_guard.hpp"
 
 namespace benthic {
+namespace {
+
+// "nm0, nm1 or nm2": the novelty conditions of the table, for the message of an unknown one.
+std::string novelty_names() {
+  std::vector<std::string_view> names;
+  for (const ConditionRow& row : condition_rows())
+    if (row.novelty) names.push_back(row.name);
+  std::string text;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    text += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + std::string(names[i]);
+  return text;
+}
+
+}  // namespace
 
 JobParams job_params(Preset preset) {
   JobParams p;
@@ -20,7 +35,6 @@ JobParams job_params(Preset preset) {
 std::vector<std::string> JobParams::validate() const {
   std::vector<std::string> errors = world.validate();
   for (auto& e : evo.validate()) errors.push_back(std::move(e));
-  static const std::set<std::string> known{"survival", "nm0", "nm1", "nm2"};
   std::set<std::string> seen;
   // The name is stored in every file's attributes (a NUL would cut it) and printed on one line
   // (a tab is fine).
@@ -35,10 +49,10 @@ std::vector<std::string> JobParams::validate() const {
   if (invalid_utf8_offset(experiment.name)) errors.push_back("experiment.name is not UTF-8 text");
   if (experiment.conditions.empty()) errors.push_back("experiment.conditions must not be empty");
   for (const auto& c : experiment.conditions) {
-    if (!known.count(c))
+    if (find_condition(c) == nullptr)
       errors.push_back("experiment.conditions: unknown condition \"" + c +
-                       "\" (a novelty condition names its descriptor: nm0, nm1 or nm2; "
-                       "valid: survival, nm0, nm1, nm2)");
+                       "\" (a novelty condition names its descriptor: " + novelty_names() +
+                       "; valid: " + condition_names() + ")");
     if (!seen.insert(c).second)
       errors.push_back("experiment.conditions: \"" + c + "\" is listed twice");
   }
@@ -59,8 +73,9 @@ std::vector<std::string> JobParams::validate() const {
                      std::to_string(kMaxGenomesPerGeneration) +
                      " in one experiment: split it into experiments with different "
                      "experiment.first_seed");
-  const bool novelty = std::any_of(experiment.conditions.begin(), experiment.conditions.end(),
-                                   [](const std::string& c) { return c.rfind("nm", 0) == 0; });
+  const bool novelty = std::any_of(
+      experiment.conditions.begin(), experiment.conditions.end(),
+      [](const std::string& c) { return find_condition(c) && find_condition(c)->novelty; });
   if (novelty && evo.novelty.k >= evo.evolution.population)
     errors.push_back("novelty.k must be smaller than evolution.population for novelty conditions");
   return errors;

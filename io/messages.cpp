@@ -77,8 +77,7 @@ EvaluationTask decode_task(std::string_view body) {
   EvaluationTask task;
   decode(MessageKind::task, body, [&](auto& ar) { serialize_fields(ar, task); });
   const int descriptor = static_cast<int>(task.descriptor);
-  if (descriptor < static_cast<int>(Descriptor::none) ||
-      descriptor > static_cast<int>(Descriptor::nm2))
+  if (descriptor < 0 || static_cast<std::size_t>(descriptor) >= descriptor_shapes().size())
     throw MessageError("task message: unknown descriptor " + std::to_string(descriptor));
   return task;
 }

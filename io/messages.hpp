@@ -44,7 +44,7 @@ class MessageError : public std::runtime_error {
 };
 
 // Bumped whenever a serialize() below changes.
-inline constexpr std::uint32_t kMessageFormatVersion = 1;
+inline constexpr std::uint32_t kMessageFormatVersion = 2;  // 2: a task carries its dimension
 
 std::string encode_job(const JobParams& job);
 JobParams decode_job(std::string_view body);
@@ -95,6 +95,7 @@ void serialize(Archive& ar, EvaluationTask& t, unsigned) {
   serialize_as<Archive, GenomeId, std::uint64_t>(ar, t.genome_id);
   serialize_fields(ar, t.genome);
   serialize_as<Archive, Descriptor, std::int32_t>(ar, t.descriptor);
+  serialize_as<Archive, std::size_t, std::uint64_t>(ar, t.descriptor_dimension);
 }
 
 template <class Archive>

@@ -152,8 +152,9 @@ int run_commands(const std::vector<std::string>& args, const Console& console) {
   return 0;
 }
 
-int run_cli(int argc, char** argv) {
-  return run_commands(std::vector<std::string>(argv, argv + argc), Console{std::cout, std::cerr});
+int run_cli(int argc, char** argv, std::optional<MPI_Comm> farm) {
+  return run_commands(std::vector<std::string>(argv, argv + argc),
+                      Console{std::cout, std::cerr, farm});
 }
 
 }  // namespace benthic

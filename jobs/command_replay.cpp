@@ -30,6 +30,7 @@
 #include "io/trajectory_file.hpp"
 #include "jobs/cli_checks.hpp"
 #include "jobs/commands.hpp"
+#include "jobs/descriptors_json.hpp"
 #include "jobs/evaluator_factory.hpp"
 #include "jobs/stored_genome.hpp"
 
@@ -101,7 +102,7 @@ struct Replay {
   bool trace_agrees() const {
     return traced.failed == evaluation.failed &&
            (traced.failed || same_bits(traced.survival, evaluation.survival)) &&
-           !first_difference(descriptor_values(traced.descriptors, descriptor),
+           !first_difference(shape_of(descriptor).values(traced.descriptors),
                              evaluation.descriptor);
   }
   bool identical(const Evaluation& stored) const {
@@ -177,7 +178,7 @@ Replay replay(const ReplayArguments& args, const Chosen& chosen) {
   const Individual& ind = chosen.individual;
   const EvaluationGuards guards = guards_of(job);
   Replay r;
-  r.descriptor = Run(chosen.header.spec, job.evo, RunState{}).descriptor();
+  r.descriptor = parse_condition(chosen.header.spec.condition, job.evo.novelty).descriptor;
   r.evaluation = evaluate_genome(job.world, ind.genome, r.descriptor, guards);
 
   TrajectoryInfo info;
@@ -220,23 +221,19 @@ Json report_json(const ReplayArguments& args, const Chosen& c, const Replay& r) 
   j["chosen"] = c.best ? "best" : "id";
   j["preset"] = enum_name(job.preset);
   j["world_seed"] = job.world.world.seed;
-  j["descriptor"] = std::string(descriptor_name(r.descriptor));
+  j["descriptor"] = std::string(shape_of(r.descriptor).name);
   j["replayed"] = evaluation_json(r.evaluation);
   j["stored"] = evaluation_json(stored);
   j["stored"]["needs_evaluation"] = c.individual.needs_evaluation;
   j["stored"]["result_source"] = value_of(c.individual.result_source);
-  j["trajectory_simulation"] = {{"survival", t.survival},
-                                {"stop", enum_name(t.stop)},
-                                {"failed", t.failed},
-                                {"failure", t.failure},
-                                {"steps", t.steps},
-                                {"max_cells", t.max_cells},
-                                {"descriptors",
-                                 {{"snapshot_times", job.world.descriptors.snapshot_times},
-                                  {"image_size", job.world.descriptors.image_size},
-                                  {"nm0", t.descriptors.nm0},
-                                  {"nm1", t.descriptors.nm1},
-                                  {"nm2", t.descriptors.nm2}}}};
+  j["trajectory_simulation"] = {
+      {"survival", t.survival},
+      {"stop", enum_name(t.stop)},
+      {"failed", t.failed},
+      {"failure", t.failure},
+      {"steps", t.steps},
+      {"max_cells", t.max_cells},
+      {"descriptors", descriptors_json(job.world.descriptors, t.descriptors)}};
   j["match"] = {{"survival", r.survival_matches(stored)},
                 {"descriptor", r.descriptor_matches(stored)},
                 {"failure", r.failure_matches(stored)},
@@ -287,7 +284,7 @@ void print_text(std::ostream& out, const ReplayArguments& args, const Chosen& c,
   out << "compared with the run file, bit for bit:\n";
   out << "  survival    replayed " << exact(r.evaluation.survival) << ", stored "
       << exact(stored.survival) << ": " << verdict(r.survival_matches(stored)) << "\n";
-  out << "  descriptor  " << descriptor_name(r.descriptor) << ", " << r.evaluation.descriptor.size()
+  out << "  descriptor  " << shape_of(r.descriptor).name << ", " << r.evaluation.descriptor.size()
       << " values replayed, " << stored.descriptor.size()
       << " stored: " << verdict(r.descriptor_matches(stored));
   if (const auto i = first_difference(r.evaluation.descriptor, stored.descriptor)) {

@@ -43,7 +43,8 @@ void add_resume_command(CLI::App& app, const Console& console) {
       ->allow_extra_args(false);
   command->callback([args, console] {
     ResumedExperiment resumed = ExperimentStore::resume(
-        args->directory, args->overrides, h5::current_provenance(BENTHIC_VERSION, process_count()));
+        args->directory, args->overrides,
+        h5::current_provenance(BENTHIC_VERSION, process_count(console.farm)));
     for (const std::string& note : resumed.notes) console.out << "benthic resume: " << note << '\n';
     const int generations = resumed.job.evo.evolution.generations;
     if (resumed.all_finished) {
@@ -62,10 +63,11 @@ void add_resume_command(CLI::App& app, const Console& console) {
                   << run.generation() << " of " << generations << '\n';
     }
     console.out << "benthic resume: " << waiting << " of " << resumed.runs.size()
-                << " runs to continue, " << process_count() << " process(es)" << std::endl;
+                << " runs to continue, " << process_count(console.farm) << " process(es)"
+                << std::endl;
     const std::size_t count = resumed.runs.size();
-    if (!evolve_and_store(std::move(resumed.runs), resumed.job, resumed.store, console.out,
-                          console.err))
+    if (!evolve_and_store(std::move(resumed.runs), resumed.job, resumed.store, console.farm,
+                          console.out))
       throw std::runtime_error("stopped by signal " + std::to_string(stop_signal()) +
                                " before the job finished; every run is checkpointed: continue "
                                "with `benthic resume " +

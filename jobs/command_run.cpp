@@ -51,16 +51,15 @@ void add_run_command(CLI::App& app, const Console& console) {
     const std::filesystem::path out =
         args->out.empty() ? default_output_directory(p) : std::filesystem::path(args->out);
     ExperimentStore store = ExperimentStore::create(
-        out, p, h5::current_provenance(BENTHIC_VERSION, process_count()), args->force);
+        out, p, h5::current_provenance(BENTHIC_VERSION, process_count(console.farm)), args->force);
     std::vector<Run> runs;
-    for (const RunSpec& spec : expand_runs(p.experiment))
-      runs.emplace_back(spec, p.evo, p.world.input_count());
+    for (const RunSpec& spec : expand_runs(p.experiment)) runs.emplace_back(spec, p.evo, p.world);
     console.out << "benthic run: " << runs.size() << " runs of " << p.evo.evolution.population
                 << " genomes for " << p.evo.evolution.generations << " generations ("
-                << enum_name(p.preset) << " preset), " << process_count()
+                << enum_name(p.preset) << " preset), " << process_count(console.farm)
                 << " process(es), results in " << out.string() << std::endl;
     const std::size_t count = runs.size();
-    if (!evolve_and_store(std::move(runs), p, store, console.out, console.err))
+    if (!evolve_and_store(std::move(runs), p, store, console.farm, console.out))
       throw std::runtime_error("stopped by signal " + std::to_string(stop_signal()) +
                                " before the job finished; every run is checkpointed: continue "
                                "with `benthic resume " +

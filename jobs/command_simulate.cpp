@@ -19,6 +19,7 @@
 #include "io/job_file.hpp"
 #include "io/trajectory_file.hpp"
 #include "jobs/commands.hpp"
+#include "jobs/descriptors_json.hpp"
 #include "jobs/seed_list.hpp"
 
 namespace benthic {
@@ -115,11 +116,7 @@ nlohmann::ordered_json result_json(const SimulateArguments& args, const LoadedGe
   j["failure"] = r.failure;
   j["steps"] = r.steps;
   j["max_cells"] = r.max_cells;
-  j["descriptors"] = {{"snapshot_times", job.world.descriptors.snapshot_times},
-                      {"image_size", job.world.descriptors.image_size},
-                      {"nm0", r.descriptors.nm0},
-                      {"nm1", r.descriptors.nm1},
-                      {"nm2", r.descriptors.nm2}};
+  j["descriptors"] = descriptors_json(job.world.descriptors, r.descriptors);
   j["wall_seconds"] = r.wall_seconds;
   return j;
 }

@@ -6,6 +6,9 @@
 // Adding a subcommand: declare its add_<name>_command below and list it in `commands` in cli.cpp.
 #pragma once
 
+#include <mpi.h>
+
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -16,10 +19,13 @@ class App;
 
 namespace benthic {
 
-// Where a subcommand prints: the process's console, or string streams in tests.
+// What a subcommand is given to work with: where it prints (the process's console, or string
+// streams in tests), and the communicator of the MPI farm it may spread evaluations over (this
+// process its rank 0), as main() hands it down; none: every evaluation in this process.
 struct Console {
   std::ostream& out;
   std::ostream& err;
+  std::optional<MPI_Comm> farm = std::nullopt;
 };
 
 using AddCommand = void (*)(CLI::App& app, const Console& console);

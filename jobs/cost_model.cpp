@@ -122,7 +122,8 @@ CostPlan plan_job(const JobParams& job, int workers, const EvaluationTimeModel& 
       generation_evaluations += n;
       generation_cpu += n * times.at(g);
       const Condition condition = parse_condition(run.condition, job.evo.novelty);
-      const double dimension = static_cast<double>(stored_descriptor_dimension(run.condition, job));
+      const double dimension =
+          static_cast<double>(stored_descriptor_dimension(run.condition, job.world.descriptors));
       rows_bytes += population *
                     (times.bytes_per_row > 0 ? times.bytes_per_row : kRowBytes + 4.0 * dimension);
       if (condition.uses_novelty()) {

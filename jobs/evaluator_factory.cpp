@@ -1,7 +1,6 @@
 #include "jobs/evaluator_factory.hpp"
 
 #include <deque>
-#include <optional>
 
 #include "engine/world/simulate.hpp"
 
@@ -10,13 +9,6 @@
 
 namespace benthic {
 namespace {
-
-// The processes of this launch: the world of the MPI session main() opened, if it opened one.
-// Only main() initialises MPI, so an active MPI here is that session's.
-std::optional<MPI_Comm> launch_communicator() {
-  if (!mpi_is_active()) return std::nullopt;
-  return MPI_COMM_WORLD;
-}
 
 // The serial evaluator, but an evaluation interrupted by a stop signal (SimulationInterrupted,
 // see evolve_and_store) is dropped: next_result() returns nullopt and the task stays queued,
@@ -52,17 +44,15 @@ EvaluationGuards guards_of(const JobParams& job) {
   return {job.guards.max_steps, job.guards.wall_seconds};
 }
 
-std::unique_ptr<Evaluator> make_evaluator(const JobParams& job,
-                                          std::function<bool()> stop_requested, std::ostream&) {
-  const std::optional<MPI_Comm> comm = launch_communicator();
-  if (comm && size_of(*comm) > 1)
-    return std::make_unique<MpiEvaluator>(*comm, job, std::move(stop_requested));
+std::unique_ptr<Evaluator> make_evaluator(const JobParams& job, std::optional<MPI_Comm> farm,
+                                          std::function<bool()> stop_requested) {
+  if (farm && size_of(*farm) > 1)
+    return std::make_unique<MpiEvaluator>(*farm, job, std::move(stop_requested));
   return std::make_unique<InterruptibleSerialEvaluator>(job.world, guards_of(job));
 }
 
-int process_count() {
-  const std::optional<MPI_Comm> comm = launch_communicator();
-  return comm ? size_of(*comm) : 1;
+int process_count(std::optional<MPI_Comm> farm) {
+  return farm ? size_of(*farm) : 1;
 }
 
 }  // namespace benthic

@@ -2,8 +2,11 @@
 // worker ranks of the MPI farm (rank 0 being the master).
 #pragma once
 
+#include <mpi.h>
+
 #include <functional>
 #include <memory>
+#include <optional>
 #include <ostream>
 
 #include "evo/evaluator.hpp"
@@ -11,15 +14,16 @@
 
 namespace benthic {
 
-// Under mpirun with N > 1 processes (rank 0 calling), the MPI farm: the job goes to the N - 1
-// workers, which evaluate while this process runs the GA (jobs/mpi_evaluator.hpp). Otherwise (no
-// MPI, or one rank) the serial evaluator. `stop_requested` lets a blocking wait for results give
-// up early (SIGTERM, SIGUSR1): the evaluator's next_result() then returns nullopt.
-std::unique_ptr<Evaluator> make_evaluator(const JobParams& job,
-                                          std::function<bool()> stop_requested, std::ostream& log);
+// With a `farm` communicator of N > 1 processes (its rank 0 calling), the MPI farm: the job goes
+// to the N - 1 workers, which evaluate while this process runs the GA (jobs/mpi_evaluator.hpp).
+// Otherwise (no farm, or one rank) the serial evaluator. `stop_requested` lets a blocking wait
+// for results give up early (SIGTERM, SIGUSR1): the evaluator's next_result() then returns
+// nullopt.
+std::unique_ptr<Evaluator> make_evaluator(const JobParams& job, std::optional<MPI_Comm> farm,
+                                          std::function<bool()> stop_requested);
 
-// The number of processes taking part (1 without MPI).
-int process_count();
+// The number of processes taking part (1 without a farm).
+int process_count(std::optional<MPI_Comm> farm);
 
 // Evaluation guards of a job.
 EvaluationGuards guards_of(const JobParams& job);

@@ -135,8 +135,8 @@ void remove_checkpoints_after(const std::filesystem::path& directory, int genera
 
 RunFileHeader run_header(const RunSpec& spec, const JobParams& job, const std::string& job_json,
                          const h5::Provenance& provenance) {
-  return {spec, job.experiment.name, job_json, stored_descriptor_dimension(spec.condition, job),
-          provenance};
+  return {spec, job.experiment.name, job_json,
+          stored_descriptor_dimension(spec.condition, job.world.descriptors), provenance};
 }
 
 // The scored last generation of a finished run, bred into the generation that follows, exactly
@@ -239,13 +239,14 @@ Run continue_from(const ExperimentLayout& layout, ResumePoint point, const JobPa
       // The checkpoint of this generation now holds its bred population, as in a job that had
       // asked for more generations from the start.
       save_checkpoint(checkpoints,
-                      {spec, state, job_json, stored_descriptor_dimension(spec.condition, job),
+                      {spec, state, job_json,
+                       stored_descriptor_dimension(spec.condition, job.world.descriptors),
                        provenance.program_version},
                       job.output.checkpoints_kept);
     }
-    run.emplace(spec, job.evo, std::move(state));
+    run.emplace(spec, job.evo, job.world, std::move(state));
   } else {
-    run.emplace(spec, job.evo, job.world.input_count());
+    run.emplace(spec, job.evo, job.world);
   }
   run_file.truncate(run->generation());
   remove_checkpoints_after(checkpoints, point.checkpoint ? run->generation() : -1);
@@ -340,24 +341,6 @@ std::filesystem::path ExperimentLayout::trajectory_file(const RunSpec& run, int 
 
 std::filesystem::path default_output_directory(const JobParams& job) {
   return std::filesystem::path("results") / job.experiment.name;
-}
-
-std::size_t stored_descriptor_dimension(const std::string& condition, const JobParams& job) {
-  // The run knows which descriptor its condition measures; an empty one is enough to ask.
-  const Run probe({0, condition, 1}, job.evo, RunState{});
-  switch (probe.descriptor()) {
-    case Descriptor::nm0:
-      return Descriptors{}.nm0.size();
-    case Descriptor::nm1:
-      return Descriptors{}.nm1.size();
-    case Descriptor::nm2:
-      return static_cast<std::size_t>(kSnapshots) *
-             static_cast<std::size_t>(job.world.descriptors.image_size) *
-             static_cast<std::size_t>(job.world.descriptors.image_size);
-    case Descriptor::none:
-      break;
-  }
-  return 0;
 }
 
 bool trajectory_due(int generation, const JobParams& job) {
@@ -559,10 +542,11 @@ void ExperimentStore::record_trajectory_of_best(const Run& run) const {
 
 void ExperimentStore::run_advanced(const Run& run) {
   const RunSpec& spec = run.spec();
-  save_checkpoint(layout_.checkpoint_directory(spec),
-                  {spec, run.state(), record_.job_json,
-                   stored_descriptor_dimension(spec.condition, job_), program_version_},
-                  job_.output.checkpoints_kept);
+  save_checkpoint(
+      layout_.checkpoint_directory(spec),
+      {spec, run.state(), record_.job_json,
+       stored_descriptor_dimension(spec.condition, job_.world.descriptors), program_version_},
+      job_.output.checkpoints_kept);
   if (run.finished()) MirroredRunFile(layout_.run_file(spec)).finish();
   RunEntry& entry = record_.runs.at(spec.index);
   entry.generations_done = run.generation();
@@ -616,7 +600,7 @@ std::string ExperimentStore::summary() const {
 }
 
 bool evolve_and_store(std::vector<Run> runs, const JobParams& job, ExperimentStore& store,
-                      std::ostream& out, std::ostream& err) {
+                      std::optional<MPI_Comm> farm, std::ostream& out) {
   // A first signal stops at the next step of the evaluation in this process (the serial
   // evaluator drops it: resume does it again) or at the next result of the farm; a second one
   // ends the process at once, leaving what a kill leaves, which resume continues.
@@ -629,7 +613,7 @@ bool evolve_and_store(std::vector<Run> runs, const JobParams& job, ExperimentSto
   struct PollNoMore {
     ~PollNoMore() { set_simulation_interrupt(nullptr); }
   } poll_no_more;
-  auto evaluator = make_evaluator(job, stop_requested, err);
+  auto evaluator = make_evaluator(job, farm, stop_requested);
   ConsoleProgress progress(out, runs, job.evo.evolution.generations);
   StoreThenConsole observers(store, progress);
   ExperimentDriver driver(std::move(runs), *evaluator, observers);

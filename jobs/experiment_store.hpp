@@ -19,8 +19,11 @@
 // every file.
 #pragma once
 
+#include <mpi.h>
+
 #include <chrono>
 #include <filesystem>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -56,10 +59,6 @@ struct ExperimentLayout {
 
 // Where `benthic run` writes when no --out is given: results/<experiment.name>.
 std::filesystem::path default_output_directory(const JobParams& job);
-
-// The number of values of the descriptor a run of `condition` stores (the survival condition
-// stores Nm0, see Run::descriptor()).
-std::size_t stored_descriptor_dimension(const std::string& condition, const JobParams& job);
 
 // True when the best genome of `generation` is replayed into a trajectory.
 bool trajectory_due(int generation, const JobParams& job);
@@ -135,9 +134,10 @@ struct ResumedExperiment {
 };
 
 // Evolves `runs` to the end of the job, or until a stop signal (SIGTERM, SIGUSR1, SIGINT),
-// storing everything in `store` and printing one progress line per generation on `out`. Returns
-// true when every run finished.
+// storing everything in `store` and printing one progress line per generation on `out`; the
+// evaluations go to the MPI farm on `farm` (this process its rank 0) when it has workers, else
+// run in this process. Returns true when every run finished.
 bool evolve_and_store(std::vector<Run> runs, const JobParams& job, ExperimentStore& store,
-                      std::ostream& out, std::ostream& err);
+                      std::optional<MPI_Comm> farm, std::ostream& out);
 
 }  // namespace benthic

@@ -70,7 +70,7 @@ FarmPrediction simulate_farm(const JobParams& job, const EvaluationTimeModel& ti
     runs[r].condition = specs[r].condition;
     runs[r].novelty = parse_condition(specs[r].condition, job.evo.novelty).uses_novelty();
     runs[r].descriptor_values =
-        static_cast<double>(stored_descriptor_dimension(specs[r].condition, job));
+        static_cast<double>(stored_descriptor_dimension(specs[r].condition, job.world.descriptors));
     enqueue_generation(r);
   }
 

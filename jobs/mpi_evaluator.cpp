@@ -3,38 +3,14 @@
 #include <stdexcept>
 #include <string>
 
-#include "engine/world/descriptors.hpp"
 #include "io/messages.hpp"
 
 namespace benthic {
-namespace {
-
-// The length of a descriptor as evaluate_genome measures it: novelty needs every descriptor of a
-// run to have it, failed evaluations included.
-std::size_t descriptor_dimension(Descriptor descriptor, const WorldParams& world) {
-  const Descriptors shape;
-  switch (descriptor) {
-    case Descriptor::nm0:
-      return shape.nm0.size();
-    case Descriptor::nm1:
-      return shape.nm1.size();
-    case Descriptor::nm2:
-      return static_cast<std::size_t>(kSnapshots) * world.descriptors.image_size *
-             world.descriptors.image_size;
-    case Descriptor::none:
-      break;
-  }
-  return 0;
-}
-
-}  // namespace
-
 MpiEvaluator::MpiEvaluator(MPI_Comm comm, const JobParams& job,
                            std::function<bool()> stop_requested, int tasks_per_worker)
     : comm_(comm),
       stop_requested_(std::move(stop_requested)),
       tasks_per_worker_(static_cast<std::size_t>(tasks_per_worker)),
-      world_(job.world),
       outbox_(comm) {
   if (rank_in(comm_) != kMasterRank || size_of(comm_) < 2)
     throw std::invalid_argument("MpiEvaluator: needs rank 0 of a communicator with workers");
@@ -71,7 +47,7 @@ void MpiEvaluator::dispatch() {
 void MpiEvaluator::send_next_task(int worker) {
   const EvaluationTask& task = queue_.front();
   outbox_.post(worker, MessageKind::task, encode_task(task));
-  assignments_[worker].push_back(Assignment{task.run, task.genome_id, task.descriptor});
+  assignments_[worker].push_back(Assignment{task.run, task.genome_id, task.descriptor_dimension});
   ++sent_;
   queue_.pop_front();
 }
@@ -107,19 +83,18 @@ EvaluationOutcome MpiEvaluator::outcome_of(int worker, const Assignment& task,
     const EvaluationOutcome answer = decode_result(body);
     outcome.evaluation = answer.evaluation;
     if (!answer.evaluation.failed && (answer.run != task.run || answer.genome_id != task.genome_id))
-      outcome.evaluation = {.failed = true,
-                            .failure_reason = from + "answered for genome " +
-                                              std::to_string(value_of(answer.genome_id)) +
-                                              " of run " + std::to_string(answer.run)};
+      outcome.evaluation = failed_evaluation(from + "answered for genome " +
+                                                 std::to_string(value_of(answer.genome_id)) +
+                                                 " of run " + std::to_string(answer.run),
+                                             task.descriptor_dimension);
   } catch (const MessageError& e) {
-    outcome.evaluation = {.failed = true, .failure_reason = from + e.what()};
+    outcome.evaluation = failed_evaluation(from + e.what(), task.descriptor_dimension);
   }
+  // A failure the worker could not give the run's dimension (its task did not decode).
   Evaluation& evaluation = outcome.evaluation;
-  if (evaluation.failed) {
-    evaluation.survival = 0.0;
-    const std::size_t dimension = descriptor_dimension(task.descriptor, world_);
-    if (evaluation.descriptor.size() != dimension) evaluation.descriptor.assign(dimension, 0.0);
-  }
+  if (evaluation.failed && evaluation.descriptor.size() != task.descriptor_dimension)
+    evaluation = failed_evaluation(std::move(evaluation.failure_reason), task.descriptor_dimension);
+  if (evaluation.failed) evaluation.survival = 0.0;
   return outcome;
 }
 

@@ -50,7 +50,7 @@ class MpiEvaluator final : public Evaluator {
   struct Assignment {
     std::size_t run = 0;
     GenomeId genome_id = kNoGenome;
-    Descriptor descriptor = Descriptor::none;
+    std::size_t descriptor_dimension = 0;  // of a failed evaluation's descriptor
   };
 
   void dispatch();
@@ -63,7 +63,6 @@ class MpiEvaluator final : public Evaluator {
   MPI_Comm comm_;
   std::function<bool()> stop_requested_;
   std::size_t tasks_per_worker_;
-  WorldParams world_;  // the descriptors' dimensions, to give farm failures the run's dimension
   std::deque<EvaluationTask> queue_;
   std::vector<std::deque<Assignment>> assignments_;  // by rank, oldest first; rank 0 has none
   std::size_t sent_ = 0;                             // tasks sent, their results not yet in

@@ -1,5 +1,5 @@
-// This process's MPI: whether it was started by an MPI launcher, the session that initialises
-// and finalises MPI (only main() opens one), and how the farm's messages travel on a
+// This process's MPI: the session that initialises and finalises MPI (only main() opens one,
+// when a launcher started the process), and how the farm's messages travel on a
 // communicator — point to point, without ever spinning on a core while waiting (docs/mpi-farm.md).
 #pragma once
 
@@ -14,28 +14,16 @@
 
 namespace benthic {
 
-// True when mpirun / mpiexec / srun started this process (Open MPI's OMPI_COMM_WORLD_SIZE, PMI's
-// PMI_SIZE, PMIx's PMIX_RANK). Without a launcher benthic never touches MPI, so that `benthic
-// validate` and friends start instantly.
-bool launched_by_mpi_launcher();
-
 // MPI_Init_thread on construction, MPI_Finalize on destruction. Only the main thread calls MPI
-// (MPI_THREAD_FUNNELED).
+// (MPI_THREAD_FUNNELED). The session names no communicator: main() chooses the one the farm
+// works on and hands it down (LAMMPS passes its own everywhere), so that a test can run two
+// farms side by side on the halves of a split one.
 class MpiSession {
  public:
   MpiSession(int& argc, char**& argv);
   ~MpiSession();
   MpiSession(const MpiSession&) = delete;
   MpiSession& operator=(const MpiSession&) = delete;
-
-  // The communicator the farm works on: every process of the launch.
-  MPI_Comm communicator() const { return MPI_COMM_WORLD; }
-  int rank() const { return rank_; }
-  int size() const { return size_; }
-
- private:
-  int rank_ = 0;
-  int size_ = 1;
 };
 
 // True between a session's MPI_Init_thread and its MPI_Finalize.

@@ -24,15 +24,16 @@ std::string WorkerJob::accept_job(std::string_view body) {
 
 std::string WorkerJob::answer_task(std::string_view body) const {
   EvaluationOutcome outcome;
+  std::size_t dimension = 0;  // the task's, once it is decoded
   auto fail = [&](const std::string& reason) {
-    outcome.evaluation = Evaluation{};
-    outcome.evaluation.failed = true;
-    outcome.evaluation.failure_reason = "rank " + std::to_string(rank_) + ": " + reason;
+    outcome.evaluation =
+        failed_evaluation("rank " + std::to_string(rank_) + ": " + reason, dimension);
   };
   try {
     const EvaluationTask task = decode_task(body);
     outcome.run = task.run;
     outcome.genome_id = task.genome_id;
+    dimension = task.descriptor_dimension;
     if (!world_) throw std::runtime_error(missing_job_);
     outcome.evaluation = evaluate_genome(*world_, task.genome, task.descriptor, guards_);
   } catch (const std::exception& e) {

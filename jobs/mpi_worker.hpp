@@ -26,8 +26,9 @@ class WorkerJob {
   std::string accept_job(std::string_view body);
 
   // The result message answering a task message. Whatever escapes the decoding or the
-  // evaluation becomes a failed evaluation (survival 0) whose reason starts with "rank N: "; its
-  // descriptor is then empty, and the master gives it the run's dimension.
+  // evaluation becomes a failed evaluation (survival 0) whose reason starts with "rank N: ", its
+  // descriptor the task's dimension of zeros (empty when the task did not decode: the master then
+  // gives it the run's dimension).
   std::string answer_task(std::string_view body) const;
 
  private:

@@ -76,11 +76,15 @@ set(benthic_mpi_environment
 add_test(NAME jobs_mpi_farm_3_ranks
          COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 ${MPIEXEC_PREFLAGS}
                  $<TARGET_FILE:jobs_mpi_farm_test> ${MPIEXEC_POSTFLAGS})
+# Two farms at once on the halves of 4 ranks (MPI_Comm_split), each storing what a serial run does.
+add_test(NAME jobs_mpi_split_farms
+         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 4 ${MPIEXEC_PREFLAGS}
+                 $<TARGET_FILE:jobs_mpi_split_farms_test> ${MPIEXEC_POSTFLAGS})
 foreach(mode ranks shutdown signals)
   add_test(NAME jobs_mpi_${mode}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/jobs/mpi_ranks_test.sh ${mode}
                    $<TARGET_FILE:benthic> ${MPIEXEC_EXECUTABLE})
 endforeach()
-set_tests_properties(jobs_mpi_farm_3_ranks jobs_mpi_ranks jobs_mpi_shutdown jobs_mpi_signals
+set_tests_properties(jobs_mpi_farm_3_ranks jobs_mpi_split_farms jobs_mpi_ranks jobs_mpi_shutdown jobs_mpi_signals
                      PROPERTIES LABELS "jobs;mpi" ENVIRONMENT "${benthic_mpi_environment}"
                                 RUN_SERIAL TRUE TIMEOUT 600)

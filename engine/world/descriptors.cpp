@@ -273,6 +273,93 @@ Descriptors DescriptorRecorder::finish(double survival) const {
   return d;
 }
 
+namespace {
+
+constexpr std::size_t kSnapshotCount = kSnapshots;
+
+std::string snapshot(std::size_t k) {
+  std::string name = "s";
+  return name += std::to_string(k);
+}
+
+std::size_t no_dimension(const DescriptorParams&) {
+  return 0;
+}
+std::vector<std::string> no_names(std::size_t) {
+  return {};
+}
+std::vector<double> no_values(const Descriptors&) {
+  return {};
+}
+
+std::size_t nm0_dimension(const DescriptorParams&) {
+  return Descriptors{}.nm0.size();
+}
+std::vector<std::string> nm0_names(std::size_t dimension) {
+  if (dimension != Descriptors{}.nm0.size()) return {};
+  return {"nm0_survival", "nm0_max_cells", "nm0_lowest_centre"};
+}
+std::vector<double> nm0_values(const Descriptors& measured) {
+  return {measured.nm0.begin(), measured.nm0.end()};
+}
+
+std::size_t nm1_dimension(const DescriptorParams&) {
+  return Descriptors{}.nm1.size();
+}
+std::vector<std::string> nm1_names(std::size_t dimension) {
+  if (dimension != Descriptors{}.nm1.size()) return {};
+  std::vector<std::string> names;
+  for (std::size_t k = 0; k < kSnapshotCount; ++k) {
+    names.push_back("nm1_" + snapshot(k) + "_cells");
+    names.push_back("nm1_" + snapshot(k) + "_min_y");
+  }
+  return names;
+}
+std::vector<double> nm1_values(const Descriptors& measured) {
+  return {measured.nm1.begin(), measured.nm1.end()};
+}
+
+std::size_t nm2_dimension(const DescriptorParams& params) {
+  const auto side = static_cast<std::size_t>(params.image_size);
+  return kSnapshotCount * side * side;
+}
+// The image side follows from the dimension alone, so that a file's names need no parameters.
+std::vector<std::string> nm2_names(std::size_t dimension) {
+  const std::size_t pixels = dimension / kSnapshotCount;
+  const auto side = static_cast<std::size_t>(std::llround(std::sqrt(static_cast<double>(pixels))));
+  if (dimension == 0 || pixels * kSnapshotCount != dimension || side * side != pixels) return {};
+  std::vector<std::string> names;
+  for (std::size_t k = 0; k < kSnapshotCount; ++k)
+    for (std::size_t row = 0; row < side; ++row)
+      for (std::size_t column = 0; column < side; ++column)
+        names.push_back("nm2_" + snapshot(k) + "_r" + std::to_string(row) + "_c" +
+                        std::to_string(column));
+  return names;
+}
+std::vector<double> nm2_values(const Descriptors& measured) {
+  return measured.nm2;
+}
+
+constexpr std::array<DescriptorShape, 4> kDescriptorShapes{{
+    {Descriptor::none, "none", no_dimension, no_names, no_values},
+    {Descriptor::nm0, "nm0", nm0_dimension, nm0_names, nm0_values},
+    {Descriptor::nm1, "nm1", nm1_dimension, nm1_names, nm1_values},
+    {Descriptor::nm2, "nm2", nm2_dimension, nm2_names, nm2_values},
+}};
+
+}  // namespace
+
+std::span<const DescriptorShape> descriptor_shapes() {
+  return kDescriptorShapes;
+}
+
+const DescriptorShape& shape_of(Descriptor descriptor) {
+  const auto index = static_cast<std::size_t>(descriptor);
+  if (index >= kDescriptorShapes.size() || kDescriptorShapes[index].descriptor != descriptor)
+    throw std::invalid_argument("shape_of: unknown descriptor " + std::to_string(index));
+  return kDescriptorShapes[index];
+}
+
 double descriptor_distance(std::span<const double> a, std::span<const double> b) {
   if (a.size() != b.size())
     throw std::invalid_argument("descriptor_distance: descriptors of sizes " +

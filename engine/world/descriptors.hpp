@@ -16,6 +16,8 @@
 #include <array>
 #include <cstddef>
 #include <span>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/core/vec.hpp"
@@ -100,6 +102,27 @@ class DescriptorRecorder {
   std::vector<Vec3> last_positions_;
   std::vector<double> last_radii_;
 };
+
+// The descriptors a run can store and compare (SPEC §7). `none`: no descriptor.
+enum class Descriptor { none, nm0, nm1, nm2 };
+
+// The shape of a descriptor, beside the code that measures it: its name, its number of values
+// for a world's descriptor parameters, the names of those values (the column names of run files
+// and exports) and where its values are among the measured ones. Every other place (the
+// conditions, the farm, the store, `benthic plan`) reads this table.
+struct DescriptorShape {
+  Descriptor descriptor = Descriptor::none;
+  std::string_view name;  // "nm0"
+  std::size_t (*dimension)(const DescriptorParams& params) = nullptr;
+  // The names of `dimension` values; empty when that many values cannot be this descriptor (an
+  // Nm2 dimension that is not kSnapshots square images).
+  std::vector<std::string> (*value_names)(std::size_t dimension) = nullptr;
+  std::vector<double> (*values)(const Descriptors& measured) = nullptr;
+};
+
+// Every descriptor, none first (dimension 0, no values), in the order of the enum.
+std::span<const DescriptorShape> descriptor_shapes();
+const DescriptorShape& shape_of(Descriptor descriptor);
 
 // Euclidean distances over the flattened descriptors (SPEC §7, novelty).
 double descriptor_distance(std::span<const double> a, std::span<const double> b);

@@ -47,12 +47,13 @@ TEST(Condition, ParsesThePapersFourConditions) {
   const Descriptor descriptors[] = {Descriptor::nm0, Descriptor::nm1, Descriptor::nm2};
   const double thresholds[] = {0.1, 1.0, 3.0};
   for (int i = 0; i < 3; ++i) {
-    const Condition c = parse_condition(kConditionNames[static_cast<std::size_t>(i + 1)], novelty);
+    const Condition c =
+        parse_condition(condition_rows()[static_cast<std::size_t>(i + 1)].name, novelty);
     EXPECT_EQ(c.objectives, (std::vector<Objective>{Objective::survival, Objective::novelty}));
     EXPECT_TRUE(c.uses_novelty());
     EXPECT_EQ(c.descriptor, descriptors[i]);
     EXPECT_EQ(c.archive_threshold, thresholds[i]);
-    EXPECT_EQ(c.name, kConditionNames[static_cast<std::size_t>(i + 1)]);
+    EXPECT_EQ(c.name, condition_rows()[static_cast<std::size_t>(i + 1)].name);
   }
 }
 

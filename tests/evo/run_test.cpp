@@ -73,9 +73,9 @@ void clear_timings(std::vector<Individual>& population) {
 TEST(Run, SmallRunIsIdenticalEveryTimeAndWhateverTheArrivalOrder) {
   const WorldParams world = small_world();
   const EvoParams evo = small_evo(12, 4);
-  benthic::Run a({0, "nm0", 3}, evo, world.input_count());
-  benthic::Run b({0, "nm0", 3}, evo, world.input_count());
-  benthic::Run c({0, "nm0", 3}, evo, world.input_count());
+  benthic::Run a({0, "nm0", 3}, evo, world);
+  benthic::Run b({0, "nm0", 3}, evo, world);
+  benthic::Run c({0, "nm0", 3}, evo, world);
   SerialEvaluator serial_a(world, {}), serial_b(world, {});
   ShufflingEvaluator shuffled(world);
   auto sa = run_to_end(a, serial_a);
@@ -97,7 +97,7 @@ TEST(Run, SmallRunIsIdenticalEveryTimeAndWhateverTheArrivalOrder) {
 
 TEST(Run, ReusedResultsEqualAFreshEvaluation) {
   const WorldParams world = small_world();
-  benthic::Run run({0, "survival", 5}, small_evo(12, 3), world.input_count());
+  benthic::Run run({0, "survival", 5}, small_evo(12, 3), world);
   SerialEvaluator serial(world, {});
   run_to_end(run, serial);
   int reused = 0;
@@ -117,7 +117,7 @@ TEST(EvaluateGenome, SeveralNoiseDrawsGiveTheMedianDraw) {
   WorldParams world = small_world();
   world.world.noise_seed = 3;
   // A genome whose outcome depends on the draw (one that divides).
-  const benthic::Run run({0, "survival", 5}, small_evo(40, 1), world.input_count());
+  const benthic::Run run({0, "survival", 5}, small_evo(40, 1), world);
   Genome genome;
   std::vector<Evaluation> single;
   for (const Individual& candidate : run.state().population) {
@@ -149,8 +149,8 @@ TEST(EvaluateGenome, SeveralNoiseDrawsGiveTheMedianDraw) {
 
 TEST(Run, DifferentSeedsGiveDifferentRuns) {
   const WorldParams world = small_world();
-  benthic::Run a({0, "survival", 1}, small_evo(10, 1), world.input_count());
-  benthic::Run b({0, "survival", 2}, small_evo(10, 1), world.input_count());
+  benthic::Run a({0, "survival", 1}, small_evo(10, 1), world);
+  benthic::Run b({0, "survival", 2}, small_evo(10, 1), world);
   EXPECT_NE(a.state().population[0].genome, b.state().population[0].genome);
 }
 

@@ -19,7 +19,7 @@ TEST(SelectionWorks, MedianSurvivalRisesToTheQuiescentSeedsWithinTenGenerations)
   evo.evolution.population = 50;
   evo.evolution.generations = 10;
   for (const char* condition : {"survival", "nm0"}) {
-    benthic::Run run({0, condition, 11}, evo, world.input_count());
+    benthic::Run run({0, condition, 11}, evo, world);
     SerialEvaluator evaluator(world, {});
     std::vector<GenerationStats> stats;
     while (!run.finished()) {

@@ -28,7 +28,7 @@ Genome sample_genome() {
 }
 
 EvaluationTask sample_task() {
-  return {41, GenomeId{(std::uint64_t{1} << 63) + 5}, sample_genome(), Descriptor::nm2};
+  return {41, GenomeId{(std::uint64_t{1} << 63) + 5}, sample_genome(), Descriptor::nm2, 2000};
 }
 
 // Bit patterns, so that NaN compares equal to itself and -0.0 differs from 0.0.
@@ -55,6 +55,7 @@ TEST(Messages, TaskRoundTripKeepsEveryFieldAndBit) {
   EXPECT_EQ(std::bit_cast<std::uint64_t>(back.genome.beta),
             std::bit_cast<std::uint64_t>(task.genome.beta));
   EXPECT_EQ(back.descriptor, Descriptor::nm2);
+  EXPECT_EQ(back.descriptor_dimension, 2000u);
 }
 
 TEST(Messages, ResultRoundTripKeepsNonFiniteValuesAndTheFailureReason) {

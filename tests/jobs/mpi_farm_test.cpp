@@ -15,6 +15,7 @@
 #include "jobs/evaluator_factory.hpp"
 #include "jobs/experiment.hpp"
 #include "jobs/mpi_evaluator.hpp"
+#include "jobs/mpi_launch.hpp"
 #include "jobs/mpi_session.hpp"
 #include "jobs/mpi_worker.hpp"
 
@@ -41,7 +42,7 @@ JobParams small_job(int generations = 2) {
 std::vector<Run> runs_of(const JobParams& job) {
   std::vector<Run> runs;
   for (const RunSpec& spec : expand_runs(job.experiment))
-    runs.emplace_back(spec, job.evo, job.world.input_count());
+    runs.emplace_back(spec, job.evo, job.world);
   return runs;
 }
 
@@ -150,11 +151,10 @@ class MpiFarm : public ::testing::Test {
 };
 
 TEST_F(MpiFarm, TheFactoryChoosesTheFarmAndCountsEveryProcess) {
-  std::ostringstream log;
-  const auto evaluator = make_evaluator(
-      small_job(), [] { return false; }, log);
+  const auto evaluator = make_evaluator(small_job(), world(), [] { return false; });
   EXPECT_NE(dynamic_cast<MpiEvaluator*>(evaluator.get()), nullptr);
-  EXPECT_EQ(process_count(), size_of(world()));
+  EXPECT_EQ(process_count(world()), size_of(world()));
+  EXPECT_EQ(process_count(std::nullopt), 1);
 }
 
 TEST_F(MpiFarm, GivesTheSerialEvaluatorsResultsBitForBitWhateverTheTasksPerWorker) {
@@ -353,13 +353,13 @@ TEST_F(MpiFarm, AStopGivesUpWaitingAndTheWorkersServeTheNextJob) {
 // Our own main (it replaces gtest_main's): under mpirun the ranks other than 0 are the workers.
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
-  if (!benthic::launched_by_mpi_launcher()) return RUN_ALL_TESTS();
-  benthic::MpiSession mpi(argc, argv);
-  if (mpi.rank() != benthic::kMasterRank) {
-    benthic::run_worker(mpi.communicator(), std::cerr);
+  if (!benthic::testing::launched_by_mpi_launcher()) return RUN_ALL_TESTS();
+  const benthic::MpiSession mpi(argc, argv);
+  if (benthic::rank_in(MPI_COMM_WORLD) != benthic::kMasterRank) {
+    benthic::run_worker(MPI_COMM_WORLD, std::cerr);
     return 0;
   }
   const int status = RUN_ALL_TESTS();
-  benthic::shut_down_workers(mpi.communicator());
+  benthic::shut_down_workers(MPI_COMM_WORLD);
   return status;
 }
