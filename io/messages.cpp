@@ -92,6 +92,26 @@ EvaluationOutcome decode_result(std::string_view body) {
   return outcome;
 }
 
+std::string encode_trajectory(const TrajectoryTask& task) {
+  return encode(MessageKind::trajectory, [&](auto& ar) { serialize_fields(ar, task); });
+}
+
+TrajectoryTask decode_trajectory(std::string_view body) {
+  TrajectoryTask task;
+  decode(MessageKind::trajectory, body, [&](auto& ar) { serialize_fields(ar, task); });
+  return task;
+}
+
+std::string encode_trajectory_done(const std::string& problem) {
+  return encode(MessageKind::trajectory_done, [&](auto& ar) { serialize_fields(ar, problem); });
+}
+
+std::string decode_trajectory_done(std::string_view body) {
+  std::string problem;
+  decode(MessageKind::trajectory_done, body, [&](auto& ar) { serialize_fields(ar, problem); });
+  return problem;
+}
+
 std::string encode_shutdown() {
   return encode(MessageKind::shutdown, [](auto&) {});
 }

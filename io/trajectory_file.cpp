@@ -211,13 +211,4 @@ void replace_trajectory_job(const std::filesystem::path& path, const std::string
   file.close();
 }
 
-SimulationResult record_trajectory(const std::filesystem::path& path, const WorldParams& world,
-                                   const Genome& genome, int interval, const TrajectoryInfo& info,
-                                   const SimulationBudget& budget) {
-  TrajectoryWriter writer(path, interval, info);
-  SimulationResult result = simulate(world, genome, &writer, budget);
-  writer.finish();
-  return result;
-}
-
 }  // namespace benthic

@@ -1,7 +1,8 @@
 // Trajectories: the frames of one organism's development, re-simulated from its genome (DESIGN.md,
-// "Store seeds, replay for trajectories"), in `OUT.h5` with an XDMF file `OUT.xmf` beside it
-// that ParaView opens (a Temporal Collection of Uniform grids, one per frame, Polyvertex
-// topology with explicit connectivity, XYZ geometry, node attributes).
+// "Store seeds, replay for trajectories"; jobs/trajectory_recording.hpp runs the engine), in
+// `OUT.h5` with an XDMF file `OUT.xmf` beside it that ParaView opens (a Temporal Collection of
+// Uniform grids, one per frame, Polyvertex topology with explicit connectivity, XYZ geometry, node
+// attributes).
 //
 //   /frames/000042/   id, parent (-1 for the seed), position (n x 3), radius, light, nutrient,
 //                     state (0 quiescent, 1 growing), connectivity (0 .. n-1, for XDMF);
@@ -23,7 +24,6 @@
 #include "engine/core/world_params.hpp"
 #include "engine/grn/genome.hpp"
 #include "engine/world/recorder.hpp"
-#include "engine/world/simulate.hpp"
 #include "evo/individual.hpp"
 
 namespace benthic {
@@ -41,6 +41,15 @@ struct TrajectoryInfo {
   double survival = 0;  // the stored evaluation's survival
   std::string program_version;
   friend bool operator==(const TrajectoryInfo&, const TrajectoryInfo&) = default;
+};
+
+// A trajectory to record: the genome to simulate again in the job's world, where its files go,
+// what it is of. What the farm's trajectory message carries.
+struct TrajectoryTask {
+  std::string path;  // the .h5 file; the .xmf goes beside it
+  int interval = 1;  // a frame every `interval` steps
+  TrajectoryInfo info;
+  Genome genome;
 };
 
 // OUT.xmf beside OUT.h5.
@@ -99,10 +108,5 @@ std::string trajectory_xdmf(const std::string& h5_name, const std::vector<std::i
 // Replaces the job a trajectory file stores, when it differs (resume's changed
 // evolution.generations).
 void replace_trajectory_job(const std::filesystem::path& path, const std::string& job_json);
-
-// Simulates `genome` in `world` recording every `interval` steps into `path` and its XDMF.
-SimulationResult record_trajectory(const std::filesystem::path& path, const WorldParams& world,
-                                   const Genome& genome, int interval, const TrajectoryInfo& info,
-                                   const SimulationBudget& budget = {});
 
 }  // namespace benthic

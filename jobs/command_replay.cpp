@@ -33,6 +33,7 @@
 #include "jobs/descriptors_json.hpp"
 #include "jobs/evaluator_factory.hpp"
 #include "jobs/stored_genome.hpp"
+#include "jobs/trajectory_recording.hpp"
 
 namespace benthic {
 namespace {

@@ -21,6 +21,7 @@
 #include "jobs/commands.hpp"
 #include "jobs/descriptors_json.hpp"
 #include "jobs/seed_list.hpp"
+#include "jobs/trajectory_recording.hpp"
 
 namespace benthic {
 namespace {

@@ -6,6 +6,7 @@
 
 #include "jobs/mpi_evaluator.hpp"
 #include "jobs/mpi_session.hpp"
+#include "jobs/mpi_trajectories.hpp"
 
 namespace benthic {
 namespace {
@@ -49,6 +50,12 @@ std::unique_ptr<Evaluator> make_evaluator(const JobParams& job, std::optional<MP
   if (farm && size_of(*farm) > 1)
     return std::make_unique<MpiEvaluator>(*farm, job, std::move(stop_requested));
   return std::make_unique<InterruptibleSerialEvaluator>(job.world, guards_of(job));
+}
+
+std::unique_ptr<TrajectoryRecorder> make_trajectory_recorder(const JobParams& job,
+                                                             std::optional<MPI_Comm> farm) {
+  if (farm && size_of(*farm) > 1) return std::make_unique<MpiTrajectoryRecorder>(*farm, job);
+  return std::make_unique<LocalTrajectoryRecorder>(job);
 }
 
 int process_count(std::optional<MPI_Comm> farm) {

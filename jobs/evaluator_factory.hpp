@@ -11,6 +11,7 @@
 
 #include "evo/evaluator.hpp"
 #include "io/job_params.hpp"
+#include "jobs/champion_trajectories.hpp"
 
 namespace benthic {
 
@@ -21,6 +22,11 @@ namespace benthic {
 // nullopt.
 std::unique_ptr<Evaluator> make_evaluator(const JobParams& job, std::optional<MPI_Comm> farm,
                                           std::function<bool()> stop_requested);
+
+// Where champion trajectories are recorded: by the workers of a `farm` of N > 1 processes (make
+// it after make_evaluator, which sent them the job), else in this process.
+std::unique_ptr<TrajectoryRecorder> make_trajectory_recorder(const JobParams& job,
+                                                             std::optional<MPI_Comm> farm);
 
 // The number of processes taking part (1 without a farm).
 int process_count(std::optional<MPI_Comm> farm);

@@ -24,6 +24,7 @@
 #include "io/model_revision_check.hpp"
 #include "io/run_file.hpp"
 #include "io/trajectory_file.hpp"
+#include "jobs/champion_trajectories.hpp"
 #include "jobs/console_progress.hpp"
 #include "jobs/evaluator_factory.hpp"
 #include "jobs/stop_signal.hpp"
@@ -78,40 +79,27 @@ std::vector<std::pair<int, std::filesystem::path>> trajectory_files(
   return found;
 }
 
-// The best genome of `generation` replayed into `path` (and its XDMF) again, from the population
-// the run file stores, as ExperimentStore::record_trajectory_of_best recorded it.
+// The best genome of `generation` recorded into `path` (and its XDMF) again, in this process, from
+// the population the run file stores, as ChampionTrajectories recorded it.
 void record_trajectory_again(const std::filesystem::path& path, const std::filesystem::path& run,
                              const RunSpec& spec, int generation, const JobParams& job,
                              const std::string& job_json, const std::string& program_version) {
-  const std::vector<Individual> population =
-      RunFile::open(run, h5::Access::read_only).generation(generation);
-  if (population.empty()) return;
-  const auto best = std::max_element(population.begin(), population.end(),
-                                     [](const Individual& a, const Individual& b) {
-                                       return a.evaluation.survival < b.evaluation.survival;
-                                     });
-  TrajectoryInfo info;
-  info.job_json = job_json;
-  info.genome_json = genome_to_json(best->genome);
-  info.run = spec.name();
-  info.generation = generation;
-  info.genome = best->id;
-  info.survival = best->evaluation.survival;
-  info.program_version = program_version;
-  const EvaluationGuards guards = guards_of(job);
-  record_trajectory(path, job.world, best->genome, job.output.frame_interval, info,
-                    {guards.max_steps, guards.wall_seconds});
+  std::optional<TrajectoryTask> task =
+      champion_trajectory(RunFile::open(run, h5::Access::read_only).generation(generation), spec,
+                          generation, path, job, job_json, program_version);
+  if (task) LocalTrajectoryRecorder(job).record(std::move(*task));
 }
 
 // Removes the trajectories a resumed run will write again, and those its job no longer asks
 // for (the old last generation of an extended run); the others get the job as it now is. The
 // directory then ends as an uninterrupted job leaves it. A trajectory is derived data: one that
-// is damaged is recorded again from the run file (and said so in `notes`).
-void update_trajectories(const std::filesystem::path& directory, int from_generation,
-                         const JobParams& job, const std::string& job_json,
-                         const std::filesystem::path& run, const RunSpec& spec,
-                         const std::string& program_version, std::vector<std::string>& notes) {
-  for (const auto& [generation, path] : trajectory_files(directory)) {
+// is damaged, or due and missing (a worker was writing it when the job was killed), is recorded
+// again from the run file (and said so in `notes`).
+void update_trajectories(const ExperimentLayout& layout, int from_generation, const JobParams& job,
+                         const std::string& job_json, const std::filesystem::path& run,
+                         const RunSpec& spec, const std::string& program_version,
+                         std::vector<std::string>& notes) {
+  for (const auto& [generation, path] : trajectory_files(layout.trajectory_directory(spec))) {
     if (generation >= from_generation || !trajectory_due(generation, job)) {
       std::filesystem::remove(path);
     } else if (path.extension() == ".h5") {
@@ -123,6 +111,13 @@ void update_trajectories(const std::filesystem::path& directory, int from_genera
                         e.problem() + "); recorded again from " + run.string());
       }
     }
+  }
+  for (int generation = 0; generation < from_generation; ++generation) {
+    const std::filesystem::path path = layout.trajectory_file(spec, generation);
+    if (!trajectory_due(generation, job) || std::filesystem::exists(path)) continue;
+    record_trajectory_again(path, run, spec, generation, job, job_json, program_version);
+    notes.push_back("run " + spec.name() + ": trajectory " + path.string() +
+                    " was due and missing; recorded again from " + run.string());
   }
 }
 
@@ -252,8 +247,8 @@ Run continue_from(const ExperimentLayout& layout, ResumePoint point, const JobPa
   remove_checkpoints_after(checkpoints, point.checkpoint ? run->generation() : -1);
   // A kill between a checkpoint's rename and the pruning of the oldest left one too many.
   keep_newest_checkpoints(checkpoints, job.output.checkpoints_kept);
-  update_trajectories(layout.trajectory_directory(spec), run->generation(), job, job_json,
-                      run_file.path(), spec, provenance.program_version, notes);
+  update_trajectories(layout, run->generation(), job, job_json, run_file.path(), spec,
+                      provenance.program_version, notes);
   run_file.replace_job(job_json);
   if (run->finished()) run_file.finish();
   return std::move(*run);
@@ -312,23 +307,19 @@ ExperimentRecord record_from_run_files(const ExperimentLayout& layout, const std
 }
 
 // Fans the driver's events out to the store first (so nothing is printed that is not stored),
-// then to the console.
-class StoreThenConsole final : public ExperimentObserver {
+// then to the champions' trajectories, then to the console.
+class InOrder final : public ExperimentObserver {
  public:
-  StoreThenConsole(ExperimentObserver& store, ExperimentObserver& console)
-      : store_(store), console_(console) {}
+  explicit InOrder(std::vector<ExperimentObserver*> observers) : observers_(std::move(observers)) {}
   void generation_scored(const Run& run, const GenerationStats& stats) override {
-    store_.generation_scored(run, stats);
-    console_.generation_scored(run, stats);
+    for (ExperimentObserver* observer : observers_) observer->generation_scored(run, stats);
   }
   void run_advanced(const Run& run) override {
-    store_.run_advanced(run);
-    console_.run_advanced(run);
+    for (ExperimentObserver* observer : observers_) observer->run_advanced(run);
   }
 
  private:
-  ExperimentObserver& store_;
-  ExperimentObserver& console_;
+  std::vector<ExperimentObserver*> observers_;
 };
 
 }  // namespace
@@ -516,28 +507,6 @@ void ExperimentStore::generation_scored(const Run& run, const GenerationStats& s
   last_generation_[index] = now;
   MirroredRunFile(layout_.run_file(run.spec()))
       .append_generation(run.state().population, stats, wall, run.state().archive);
-  if (trajectory_due(stats.generation, job_)) record_trajectory_of_best(run);
-}
-
-void ExperimentStore::record_trajectory_of_best(const Run& run) const {
-  const std::vector<Individual>& population = run.state().population;
-  if (population.empty()) return;
-  // The first of the best survivals: the same individual whatever the evaluation order.
-  const auto best = std::max_element(population.begin(), population.end(),
-                                     [](const Individual& a, const Individual& b) {
-                                       return a.evaluation.survival < b.evaluation.survival;
-                                     });
-  TrajectoryInfo info;
-  info.job_json = record_.job_json;
-  info.genome_json = genome_to_json(best->genome);
-  info.run = run.spec().name();
-  info.generation = run.generation();
-  info.genome = best->id;
-  info.survival = best->evaluation.survival;
-  info.program_version = program_version_;
-  const EvaluationGuards guards = guards_of(job_);
-  record_trajectory(layout_.trajectory_file(run.spec(), run.generation()), job_.world, best->genome,
-                    job_.output.frame_interval, info, {guards.max_steps, guards.wall_seconds});
 }
 
 void ExperimentStore::run_advanced(const Run& run) {
@@ -613,17 +582,27 @@ bool evolve_and_store(std::vector<Run> runs, const JobParams& job, ExperimentSto
   struct PollNoMore {
     ~PollNoMore() { set_simulation_interrupt(nullptr); }
   } poll_no_more;
+  // The recorder outlives the evaluator: the MpiEvaluator's destructor takes the results the
+  // workers are sending (a large one waits for the master) before the recorder waits for the
+  // trajectories they hold behind them. It is made second: the evaluator sends the job.
+  std::unique_ptr<TrajectoryRecorder> recorder;
   auto evaluator = make_evaluator(job, farm, stop_requested);
+  recorder = make_trajectory_recorder(job, farm);
+  ChampionTrajectories champions(store.layout(), job, store.record().job_json,
+                                 store.program_version(), *recorder);
   ConsoleProgress progress(out, runs, job.evo.evolution.generations);
-  StoreThenConsole observers(store, progress);
+  InOrder observers({&store, &champions, &progress});
   ExperimentDriver driver(std::move(runs), *evaluator, observers);
   bool finished = false;
   try {
     finished = driver.run(stop_requested);
+    if (finished) recorder->finish();  // every trajectory that was due is written
   } catch (const SimulationInterrupted&) {
-    // In a best genome's trajectory (ExperimentStore::generation_scored): that generation has no
-    // checkpoint yet, so resume scores it again, as after a kill at that instant.
+    // In a best genome's trajectory recorded in this process: that generation has no checkpoint
+    // yet, so resume scores it again, as after a kill at that instant.
   }
+  // After a stop the job is marked stopped first; the recorder's destructor then waits for the
+  // trajectories the workers hold (a kill meanwhile: resume records them again).
   store.close(finished);
   return finished;
 }

@@ -9,14 +9,14 @@
 //   DIR/status.json                       progress: runs done, generations per run, state
 //
 // ExperimentStore observes the ExperimentDriver: a scored generation is appended to its run file
-// (and replayed into a trajectory when due); an advanced run is checkpointed, then experiment.h5
-// and status.json are rewritten. Resuming (ExperimentStore::resume) repairs run files a kill
-// damaged from their mirrors (MirroredRunFile), continues from the newest valid checkpoints and
-// truncates each run file to its checkpoint's generation, so that a job killed at any instant
-// and resumed writes what an uninterrupted job would have written (timings, host names and
-// creation times aside). A run whose files are beyond repair starts over from generation 0,
-// which reproduces it, since a run is a pure function of its job. docs/hdf5-schema.md describes
-// every file.
+// (ChampionTrajectories, another observer, has its champion's trajectory recorded when due); an
+// advanced run is checkpointed, then experiment.h5 and status.json are rewritten. Resuming
+// (ExperimentStore::resume) repairs run files a kill damaged from their mirrors (MirroredRunFile),
+// continues from the newest valid checkpoints and truncates each run file to its checkpoint's
+// generation, so that a job killed at any instant and resumed writes what an uninterrupted job
+// would have written (timings, host names and creation times aside). A run whose files are beyond
+// repair starts over from generation 0, which reproduces it, since a run is a pure function of its
+// job. docs/hdf5-schema.md describes every file.
 #pragma once
 
 #include <mpi.h>
@@ -108,6 +108,7 @@ class ExperimentStore final : public ExperimentObserver {
 
   const ExperimentLayout& layout() const { return layout_; }
   const ExperimentRecord& record() const { return record_; }
+  const std::string& program_version() const { return program_version_; }
   // Where the results are and how to inspect them, for the end of `benthic run`.
   std::string summary() const;
 
@@ -115,7 +116,6 @@ class ExperimentStore final : public ExperimentObserver {
   ExperimentStore(ExperimentLayout layout, DirectoryLock lock, JobParams job,
                   ExperimentRecord record, std::string program_version);
   void write_status(const std::string& state) const;
-  void record_trajectory_of_best(const Run& run) const;
 
   ExperimentLayout layout_;
   DirectoryLock lock_;

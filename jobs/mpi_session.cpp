@@ -76,25 +76,39 @@ void send_message(MPI_Comm comm, int destination, MessageKind kind, std::string 
   outbox.post(destination, kind, std::move(body));
 }
 
-std::optional<ReceivedMessage> wait_for_message(MPI_Comm comm, int source,
-                                                std::optional<MessageKind> kind,
-                                                const std::function<bool()>& give_up) {
-  const int tag = kind ? static_cast<int>(*kind) : MPI_ANY_TAG;
+namespace {
+
+// One matched probe, and the message received when one has arrived: the message probed is the
+// one received, whoever else sends meanwhile.
+std::optional<ReceivedMessage> receive_arrived(MPI_Comm comm, int source, int tag) {
   MPI_Message matched;
   MPI_Status status;
-  PollPause pause;
-  for (int arrived = 0;;) {
-    if (give_up()) return std::nullopt;
-    // A matched probe: the message probed is the one received, whoever else sends meanwhile.
-    MPI_Improbe(source, tag, comm, &arrived, &matched, &status);
-    if (arrived) break;
-    pause();
-  }
+  int arrived = 0;
+  MPI_Improbe(source, tag, comm, &arrived, &matched, &status);
+  if (!arrived) return std::nullopt;
   int size = 0;
   MPI_Get_count(&status, MPI_BYTE, &size);
   ReceivedMessage message{status.MPI_SOURCE, status.MPI_TAG, std::string(size, '\0')};
   MPI_Mrecv(message.body.data(), size, MPI_BYTE, &matched, MPI_STATUS_IGNORE);
   return message;
+}
+
+}  // namespace
+
+std::optional<ReceivedMessage> receive_if_arrived(MPI_Comm comm, int source, MessageKind kind) {
+  return receive_arrived(comm, source, static_cast<int>(kind));
+}
+
+std::optional<ReceivedMessage> wait_for_message(MPI_Comm comm, int source,
+                                                std::optional<MessageKind> kind,
+                                                const std::function<bool()>& give_up) {
+  const int tag = kind ? static_cast<int>(*kind) : MPI_ANY_TAG;
+  PollPause pause;
+  for (;;) {
+    if (give_up()) return std::nullopt;
+    if (std::optional<ReceivedMessage> message = receive_arrived(comm, source, tag)) return message;
+    pause();
+  }
 }
 
 }  // namespace benthic

@@ -79,6 +79,9 @@ void send_message(MPI_Comm comm, int destination, MessageKind kind, std::string 
 // and receives it. It polls with MPI_Iprobe and sleeps between polls (50 us growing to 1 ms), so
 // that a waiting rank leaves the cores to the ranks that compute, even on an oversubscribed
 // node; `give_up()` is asked before every poll, and nullopt returned as soon as it says true.
+// The next message from `source` of `kind` when one has arrived; nullopt at once otherwise.
+std::optional<ReceivedMessage> receive_if_arrived(MPI_Comm comm, int source, MessageKind kind);
+
 std::optional<ReceivedMessage> wait_for_message(
     MPI_Comm comm, int source, std::optional<MessageKind> kind,
     const std::function<bool()>& give_up = [] { return false; });

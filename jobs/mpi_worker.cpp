@@ -6,6 +6,7 @@
 #include "io/messages.hpp"
 #include "jobs/evaluator_factory.hpp"
 #include "jobs/mpi_session.hpp"
+#include "jobs/trajectory_recording.hpp"
 
 namespace benthic {
 
@@ -44,6 +45,19 @@ std::string WorkerJob::answer_task(std::string_view body) const {
   return encode_result(outcome);
 }
 
+std::string WorkerJob::answer_trajectory(std::string_view body) const {
+  std::string problem;
+  try {
+    const TrajectoryTask task = decode_trajectory(body);
+    if (!world_) throw std::runtime_error(missing_job_);
+    record_trajectory(task.path, *world_, task.genome, task.interval, task.info,
+                      {guards_.max_steps, guards_.wall_seconds});
+  } catch (const std::exception& e) {
+    problem = "rank " + std::to_string(rank_) + ": " + e.what();
+  }
+  return encode_trajectory_done(problem);
+}
+
 void run_worker(MPI_Comm comm, std::ostream& warnings) {
   const int rank = rank_in(comm);
   auto warn = [&](const std::string& text) {
@@ -64,6 +78,10 @@ void run_worker(MPI_Comm comm, std::ostream& warnings) {
         // looks for it, and the master, which serves every worker, must never wait for a worker
         // that is computing.
         send_message(comm, kMasterRank, MessageKind::result, job.answer_task(message.body));
+        break;
+      case MessageKind::trajectory:
+        send_message(comm, kMasterRank, MessageKind::trajectory_done,
+                     job.answer_trajectory(message.body));
         break;
       case MessageKind::shutdown:
         return;

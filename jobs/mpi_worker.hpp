@@ -31,6 +31,10 @@ class WorkerJob {
   // gives it the run's dimension).
   std::string answer_task(std::string_view body) const;
 
+  // The answer to a trajectory message: simulates the champion again and writes its files; ""
+  // when written, otherwise why not (the master then records it itself).
+  std::string answer_trajectory(std::string_view body) const;
+
  private:
   int rank_;
   std::optional<WorldParams> world_;

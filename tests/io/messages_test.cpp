@@ -58,6 +58,22 @@ TEST(Messages, TaskRoundTripKeepsEveryFieldAndBit) {
   EXPECT_EQ(back.descriptor_dimension, 2000u);
 }
 
+TEST(Messages, TrajectoryRoundTripKeepsTheTaskAndTheAnswer) {
+  TrajectoryTask task;
+  task.path = "/results/x/trajectories/nm0-1/gen-00049.h5";
+  task.interval = 7;
+  task.info = {"{\"job\": 1}", "{\"genome\": 2}", "nm0-1", 49, GenomeId{12}, 41.5, "0.2.0"};
+  task.genome = sample_genome();
+  const TrajectoryTask back = decode_trajectory(encode_trajectory(task));
+  EXPECT_EQ(back.path, task.path);
+  EXPECT_EQ(back.interval, task.interval);
+  EXPECT_EQ(back.info, task.info);
+  EXPECT_EQ(back.genome, task.genome);
+  EXPECT_EQ(decode_trajectory_done(encode_trajectory_done("")), "");
+  EXPECT_EQ(decode_trajectory_done(encode_trajectory_done("rank 2: no space")), "rank 2: no space");
+  EXPECT_THROW(decode_trajectory(encode_trajectory_done("")), MessageError);
+}
+
 TEST(Messages, ResultRoundTripKeepsNonFiniteValuesAndTheFailureReason) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();

@@ -1,6 +1,7 @@
 // Trajectories: frames stored as recorded, a replay from the stored genome and job gives the same
 // frames, and the XDMF file references datasets that exist with the shapes it declares.
 #include "io/trajectory_file.hpp"
+#include "io/recorded_trajectory.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -43,7 +44,7 @@ TEST(TrajectoryFile, FramesAreStoredAsRecordedAtTheInterval) {
   const test::TempDirectory dir;
   const Replay r;
   const SimulationResult result =
-      record_trajectory(dir / "t.h5", r.job.world, r.genome, kInterval, r.info);
+      test::record_trajectory(dir / "t.h5", r.job.world, r.genome, kInterval, r.info);
   const Trajectory t = read_trajectory(dir / "t.h5");
   EXPECT_EQ(t.info, r.info);
   EXPECT_EQ(t.interval, kInterval);
@@ -77,12 +78,12 @@ TEST(TrajectoryFile, FramesAreStoredAsRecordedAtTheInterval) {
 TEST(TrajectoryFile, TheStoredGenomeAndJobReplayTheSameFrames) {
   const test::TempDirectory dir;
   const Replay r;
-  record_trajectory(dir / "a.h5", r.job.world, r.genome, kInterval, r.info);
+  test::record_trajectory(dir / "a.h5", r.job.world, r.genome, kInterval, r.info);
   const Trajectory a = read_trajectory(dir / "a.h5");
   const JobParams job = job_from_json(a.info.job_json);
   const Genome genome = genome_from_json(a.info.genome_json, job.world.grn);
   EXPECT_EQ(genome, r.genome);
-  record_trajectory(dir / "b.h5", job.world, genome, a.interval, a.info);
+  test::record_trajectory(dir / "b.h5", job.world, genome, a.interval, a.info);
   const Trajectory b = read_trajectory(dir / "b.h5");
   ASSERT_EQ(a.frames.size(), b.frames.size());
   for (std::size_t f = 0; f < a.frames.size(); ++f) {
@@ -95,7 +96,7 @@ TEST(TrajectoryFile, TheStoredGenomeAndJobReplayTheSameFrames) {
 TEST(TrajectoryFile, XdmfReferencesDatasetsThatExistWithTheDeclaredShapes) {
   const test::TempDirectory dir;
   const Replay r;
-  record_trajectory(dir / "gen-00003.h5", r.job.world, r.genome, kInterval, r.info);
+  test::record_trajectory(dir / "gen-00003.h5", r.job.world, r.genome, kInterval, r.info);
   const Trajectory t = read_trajectory(dir / "gen-00003.h5");
   const std::string xmf = text_of(xdmf_path(dir / "gen-00003.h5"));
   EXPECT_THAT(xmf, HasSubstr("CollectionType=\"Temporal\""));

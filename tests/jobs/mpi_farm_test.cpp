@@ -5,6 +5,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <map>
@@ -137,6 +140,29 @@ TEST(MpiWorker, AGenomeThatDoesNotFitTheWorldIsAFailedResultNotACrash) {
   EXPECT_TRUE(outcome.evaluation.failed);
   EXPECT_FALSE(outcome.evaluation.failure_reason.empty());
   EXPECT_EQ(outcome.evaluation.survival, 0.0);
+}
+
+TEST(MpiWorker, WritesAChampionsTrajectoryAndSaysSoOrWhyNot) {
+  const JobParams job = small_job();
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("benthic-worker-trajectory-" + std::to_string(getpid()));
+  TrajectoryTask task;
+  task.path = (dir / "gen-00001.h5").string();
+  task.interval = 50;
+  task.genome = first_tasks(job).front().genome;
+  task.info.run = "survival-1";
+  task.info.generation = 1;
+  WorkerJob without_job(2);
+  EXPECT_THAT(decode_trajectory_done(without_job.answer_trajectory(encode_trajectory(task))),
+              StartsWith("rank 2: no job received"));
+  WorkerJob worker(2);
+  ASSERT_EQ(worker.accept_job(encode_job(job)), "");
+  EXPECT_EQ(decode_trajectory_done(worker.answer_trajectory(encode_trajectory(task))), "");
+  const Trajectory written = read_trajectory(task.path);
+  EXPECT_EQ(written.info, task.info);
+  EXPECT_FALSE(written.frames.empty());
+  EXPECT_TRUE(std::filesystem::exists(xdmf_path(task.path)));
+  std::filesystem::remove_all(dir);
 }
 
 // --- the farm, under mpirun ------------------------------------------------------------------

@@ -20,6 +20,7 @@
 #include "io/h5/file.hpp"
 #include "io/job_file.hpp"
 #include "io/store_testing.hpp"
+#include "io/trajectory_file.hpp"
 #include "jobs/experiment_store.hpp"
 
 namespace benthic {
@@ -462,6 +463,20 @@ TEST_F(Resume, ADamagedTrajectoryOrExperimentFileIsMadeAgainFromTheRunFiles) {
                     HasSubstr("made again from the run files"),
                     HasSubstr("trajectory " + trajectory.string() + " was damaged"),
                     HasSubstr("recorded again from " + (dir() / "runs" / "nm0-1.h5").string())));
+  EXPECT_EQ(differences(reference_dir(), dir()), "");
+}
+
+// Under the farm a worker writes a champion's trajectory while the master goes on: a kill can
+// leave a due trajectory missing behind a newer checkpoint. Resume records it again.
+TEST_F(Resume, ATrajectoryThatWasDueAndIsMissingIsRecordedAgain) {
+  fs::copy(reference_dir(), dir(), fs::copy_options::recursive);
+  const fs::path trajectory = dir() / "trajectories" / "nm0-1" / "gen-00002.h5";
+  ASSERT_TRUE(fs::remove(trajectory));
+  ASSERT_TRUE(fs::remove(xdmf_path(trajectory)));
+  const Outcome resumed = resume();
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  EXPECT_THAT(resumed.output, HasSubstr("trajectory " + trajectory.string() +
+                                        " was due and missing; recorded again from"));
   EXPECT_EQ(differences(reference_dir(), dir()), "");
 }
 

@@ -11,6 +11,7 @@
 #include "engine/genomes.hpp"
 #include "io/genome_file.hpp"
 #include "io/job_file.hpp"
+#include "io/recorded_trajectory.hpp"
 #include "io/store_testing.hpp"
 #include "io/trajectory_file.hpp"
 
@@ -41,7 +42,7 @@ std::filesystem::path record_growing_organism(const test::TempDirectory& dir) {
   const TrajectoryInfo info{
       job_to_json(job), genome_to_json(genome), "nm0-1", 0, GenomeId{1}, 12.0, "test"};
   const std::filesystem::path h5 = std::filesystem::absolute(dir / "gen-00000.h5");
-  const SimulationResult result = record_trajectory(h5, job.world, genome, 100, info);
+  const SimulationResult result = test::record_trajectory(h5, job.world, genome, 100, info);
   EXPECT_GT(result.max_cells, 1) << "the organism should grow";
   return h5;
 }
