@@ -77,8 +77,7 @@ EvaluationTask decode_task(std::string_view body) {
   EvaluationTask task;
   decode(MessageKind::task, body, [&](auto& ar) { serialize_fields(ar, task); });
   const int descriptor = static_cast<int>(task.descriptor);
-  if (descriptor < static_cast<int>(Descriptor::none) ||
-      descriptor > static_cast<int>(Descriptor::nm2))
+  if (descriptor < 0 || static_cast<std::size_t>(descriptor) >= descriptor_shapes().size())
     throw MessageError("task message: unknown descriptor " + std::to_string(descriptor));
   return task;
 }
@@ -91,6 +90,26 @@ EvaluationOutcome decode_result(std::string_view body) {
   EvaluationOutcome outcome;
   decode(MessageKind::result, body, [&](auto& ar) { serialize_fields(ar, outcome); });
   return outcome;
+}
+
+std::string encode_trajectory(const TrajectoryTask& task) {
+  return encode(MessageKind::trajectory, [&](auto& ar) { serialize_fields(ar, task); });
+}
+
+TrajectoryTask decode_trajectory(std::string_view body) {
+  TrajectoryTask task;
+  decode(MessageKind::trajectory, body, [&](auto& ar) { serialize_fields(ar, task); });
+  return task;
+}
+
+std::string encode_trajectory_done(const std::string& problem) {
+  return encode(MessageKind::trajectory_done, [&](auto& ar) { serialize_fields(ar, problem); });
+}
+
+std::string decode_trajectory_done(std::string_view body) {
+  std::string problem;
+  decode(MessageKind::trajectory_done, body, [&](auto& ar) { serialize_fields(ar, problem); });
+  return problem;
 }
 
 std::string encode_shutdown() {

@@ -9,18 +9,21 @@
 //   DIR/status.json                       progress: runs done, generations per run, state
 //
 // ExperimentStore observes the ExperimentDriver: a scored generation is appended to its run file
-// (and replayed into a trajectory when due); an advanced run is checkpointed, then experiment.h5
-// and status.json are rewritten. Resuming (ExperimentStore::resume) repairs run files a kill
-// damaged from their mirrors (MirroredRunFile), continues from the newest valid checkpoints and
-// truncates each run file to its checkpoint's generation, so that a job killed at any instant
-// and resumed writes what an uninterrupted job would have written (timings, host names and
-// creation times aside). A run whose files are beyond repair starts over from generation 0,
-// which reproduces it, since a run is a pure function of its job. docs/hdf5-schema.md describes
-// every file.
+// (ChampionTrajectories, another observer, has its champion's trajectory recorded when due); an
+// advanced run is checkpointed, then experiment.h5 and status.json are rewritten. Resuming
+// (ExperimentStore::resume) repairs run files a kill damaged from their mirrors (MirroredRunFile),
+// continues from the newest valid checkpoints and truncates each run file to its checkpoint's
+// generation, so that a job killed at any instant and resumed writes what an uninterrupted job
+// would have written (timings, host names and creation times aside). A run whose files are beyond
+// repair starts over from generation 0, which reproduces it, since a run is a pure function of its
+// job. docs/hdf5-schema.md describes every file.
 #pragma once
+
+#include <mpi.h>
 
 #include <chrono>
 #include <filesystem>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -56,10 +59,6 @@ struct ExperimentLayout {
 
 // Where `benthic run` writes when no --out is given: results/<experiment.name>.
 std::filesystem::path default_output_directory(const JobParams& job);
-
-// The number of values of the descriptor a run of `condition` stores (the survival condition
-// stores Nm0, see Run::descriptor()).
-std::size_t stored_descriptor_dimension(const std::string& condition, const JobParams& job);
 
 // True when the best genome of `generation` is replayed into a trajectory.
 bool trajectory_due(int generation, const JobParams& job);
@@ -109,6 +108,7 @@ class ExperimentStore final : public ExperimentObserver {
 
   const ExperimentLayout& layout() const { return layout_; }
   const ExperimentRecord& record() const { return record_; }
+  const std::string& program_version() const { return program_version_; }
   // Where the results are and how to inspect them, for the end of `benthic run`.
   std::string summary() const;
 
@@ -116,7 +116,6 @@ class ExperimentStore final : public ExperimentObserver {
   ExperimentStore(ExperimentLayout layout, DirectoryLock lock, JobParams job,
                   ExperimentRecord record, std::string program_version);
   void write_status(const std::string& state) const;
-  void record_trajectory_of_best(const Run& run) const;
 
   ExperimentLayout layout_;
   DirectoryLock lock_;
@@ -135,9 +134,10 @@ struct ResumedExperiment {
 };
 
 // Evolves `runs` to the end of the job, or until a stop signal (SIGTERM, SIGUSR1, SIGINT),
-// storing everything in `store` and printing one progress line per generation on `out`. Returns
-// true when every run finished.
+// storing everything in `store` and printing one progress line per generation on `out`; the
+// evaluations go to the MPI farm on `farm` (this process its rank 0) when it has workers, else
+// run in this process. Returns true when every run finished.
 bool evolve_and_store(std::vector<Run> runs, const JobParams& job, ExperimentStore& store,
-                      std::ostream& out, std::ostream& err);
+                      std::optional<MPI_Comm> farm, std::ostream& out);
 
 }  // namespace benthic

@@ -6,6 +6,7 @@
 #include "io/messages.hpp"
 #include "jobs/evaluator_factory.hpp"
 #include "jobs/mpi_session.hpp"
+#include "jobs/trajectory_recording.hpp"
 
 namespace benthic {
 
@@ -24,15 +25,16 @@ std::string WorkerJob::accept_job(std::string_view body) {
 
 std::string WorkerJob::answer_task(std::string_view body) const {
   EvaluationOutcome outcome;
+  std::size_t dimension = 0;  // the task's, once it is decoded
   auto fail = [&](const std::string& reason) {
-    outcome.evaluation = Evaluation{};
-    outcome.evaluation.failed = true;
-    outcome.evaluation.failure_reason = "rank " + std::to_string(rank_) + ": " + reason;
+    outcome.evaluation =
+        failed_evaluation("rank " + std::to_string(rank_) + ": " + reason, dimension);
   };
   try {
     const EvaluationTask task = decode_task(body);
     outcome.run = task.run;
     outcome.genome_id = task.genome_id;
+    dimension = task.descriptor_dimension;
     if (!world_) throw std::runtime_error(missing_job_);
     outcome.evaluation = evaluate_genome(*world_, task.genome, task.descriptor, guards_);
   } catch (const std::exception& e) {
@@ -41,6 +43,19 @@ std::string WorkerJob::answer_task(std::string_view body) const {
     fail("the evaluation threw something that is not a std::exception");
   }
   return encode_result(outcome);
+}
+
+std::string WorkerJob::answer_trajectory(std::string_view body) const {
+  std::string problem;
+  try {
+    const TrajectoryTask task = decode_trajectory(body);
+    if (!world_) throw std::runtime_error(missing_job_);
+    record_trajectory(task.path, *world_, task.genome, task.interval, task.info,
+                      {guards_.max_steps, guards_.wall_seconds});
+  } catch (const std::exception& e) {
+    problem = "rank " + std::to_string(rank_) + ": " + e.what();
+  }
+  return encode_trajectory_done(problem);
 }
 
 void run_worker(MPI_Comm comm, std::ostream& warnings) {
@@ -63,6 +78,10 @@ void run_worker(MPI_Comm comm, std::ostream& warnings) {
         // looks for it, and the master, which serves every worker, must never wait for a worker
         // that is computing.
         send_message(comm, kMasterRank, MessageKind::result, job.answer_task(message.body));
+        break;
+      case MessageKind::trajectory:
+        send_message(comm, kMasterRank, MessageKind::trajectory_done,
+                     job.answer_trajectory(message.body));
         break;
       case MessageKind::shutdown:
         return;

@@ -26,9 +26,14 @@ class WorkerJob {
   std::string accept_job(std::string_view body);
 
   // The result message answering a task message. Whatever escapes the decoding or the
-  // evaluation becomes a failed evaluation (survival 0) whose reason starts with "rank N: "; its
-  // descriptor is then empty, and the master gives it the run's dimension.
+  // evaluation becomes a failed evaluation (survival 0) whose reason starts with "rank N: ", its
+  // descriptor the task's dimension of zeros (empty when the task did not decode: the master then
+  // gives it the run's dimension).
   std::string answer_task(std::string_view body) const;
+
+  // The answer to a trajectory message: simulates the champion again and writes its files; ""
+  // when written, otherwise why not (the master then records it itself).
+  std::string answer_trajectory(std::string_view body) const;
 
  private:
   int rank_;
