@@ -4,13 +4,17 @@
 #               suite: every test but those labelled `slow` (make test-all runs those too)
 #   make test-asan  the debug build (AddressSanitizer + UndefinedBehaviorSanitizer): the unit tests
 #               and the fuzz targets' short runs (labels unit and fuzz)
+#   make install PREFIX=P  build (without installing packages) and install benthic, its job
+#               files, scripts and docs under P/bin and P/share/benthic (default /usr/local)
 #   make fuzz   the long fuzz run: every fuzz target for FUZZ_RUNS executions (1,000,000), with
 #               libFuzzer when clang-14 is installed (docs/bad-input.md)
 JOBS ?= $(shell nproc)
 BUILD := build/release
 BENTHIC := $(BUILD)/jobs/benthic
 
-.PHONY: deps test-deps test-quick build run test test-mpi test-all test-asan fuzz bench format clean
+PREFIX ?= /usr/local
+
+.PHONY: deps test-deps test-quick build run test test-mpi test-all test-asan fuzz bench format clean install
 
 deps:
 	@./tools/install-deps.sh
@@ -24,6 +28,13 @@ build: deps
 
 run: build
 	@./tools/quickstart.sh $(BENTHIC)
+
+# No package installation here: a cluster user without root has the libraries already (README,
+# "Building without root on a cluster").
+install:
+	@cmake --preset release >/dev/null
+	@cmake --build --preset release -j $(JOBS) --target benthic
+	@cmake --install $(BUILD) --prefix $(PREFIX)
 
 test: test-deps build
 	@ctest --preset release -j $(JOBS) -LE slow

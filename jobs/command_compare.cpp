@@ -11,6 +11,7 @@
 #include "jobs/compare.hpp"
 #include "jobs/grouping_arguments.hpp"
 #include "jobs/shell_quote.hpp"
+#include "jobs/shipped_scripts.hpp"
 
 namespace benthic {
 namespace {
@@ -115,10 +116,11 @@ void add_compare_command(CLI::App& app, const Console& console) {
                  "print the pairwise tests as one CSV table instead (one row per pair)")
       ->excludes(csv);
   command
-      ->add_option("--plot", o->plot,
-                   "also write figures (PDF, SVG, PNG), the two CSV tables and the comparison "
-                   "(JSON) into this directory, named after the comparison; drawn by "
-                   "jobs/plot_runs.py with Debian's /usr/bin/python3 (matplotlib, h5py)")
+      ->add_option(
+          "--plot", o->plot,
+          "also write figures (PDF, SVG, PNG), the two CSV tables and the comparison "
+          "(JSON) into this directory, named after the comparison; drawn by "
+          "jobs/plot_runs.py (Python with matplotlib and h5py: BENTHIC_PYTHON, else python3)")
       ->type_name("DIR");
   command->add_option("--name", o->name,
                       "the comparison's name in --plot's file names (default: its groups' labels, "
@@ -146,10 +148,9 @@ void add_compare_command(CLI::App& app, const Console& console) {
                  comparison_json(comparison, o->generation).dump(2) + "\n");
       write_text(prefix.string() + "-quartiles.csv", quartiles_csv(comparison));
       write_text(prefix.string() + "-tests.csv", tests_csv(comparison, o->generation));
-      const std::string command_line = "/usr/bin/python3 " +
-                                       shell_quoted(BENTHIC_SCRIPTS_DIR "/plot_runs.py") +
-                                       " --comparison " + shell_quoted(prefix.string() + ".json") +
-                                       " --out " + shell_quoted(prefix.string());
+      const std::string command_line = python_script_command("plot_runs.py") + " --comparison " +
+                                       shell_quoted(prefix.string() + ".json") + " --out " +
+                                       shell_quoted(prefix.string());
       if (std::system(command_line.c_str()) != 0)
         throw std::runtime_error("the plot script failed: " + command_line);
     }

@@ -9,6 +9,7 @@
 #include "jobs/commands.hpp"
 #include "jobs/lineage.hpp"
 #include "jobs/shell_quote.hpp"
+#include "jobs/shipped_scripts.hpp"
 #include "jobs/stored_genome.hpp"
 
 namespace benthic {
@@ -82,9 +83,8 @@ void add_lineage_command(CLI::App& app, const Console& console) {
               .string();
       write(prefix + ".csv", [&](std::ostream& out) { write_ancestry_csv(out, line); });
       const std::string command_line =
-          "/usr/bin/python3 " + shell_quoted(BENTHIC_SCRIPTS_DIR "/plot_lineage.py") + " " +
-          shell_quoted(o->run_file) + " " + shell_quoted(prefix + ".csv") + " --out " +
-          shell_quoted(prefix) + " >&2";
+          python_script_command("plot_lineage.py") + " " + shell_quoted(o->run_file) + " " +
+          shell_quoted(prefix + ".csv") + " --out " + shell_quoted(prefix) + " >&2";
       if (std::system(command_line.c_str()) != 0)
         throw std::runtime_error("the plot script failed: " + command_line);
     }

@@ -31,6 +31,7 @@
 #include "jobs/cli_checks.hpp"
 #include "jobs/commands.hpp"
 #include "jobs/evaluator_factory.hpp"
+#include "jobs/shipped_scripts.hpp"
 #include "jobs/stored_genome.hpp"
 
 namespace benthic {
@@ -136,8 +137,8 @@ void check_paths(const ReplayArguments& args) {
 
 // The movie, made by jobs/organism_movie.py from the trajectory just written.
 std::string make_movie(const ReplayArguments& args) {
-  const std::string command = "/usr/bin/python3 '" BENTHIC_SCRIPTS_DIR "/organism_movie.py' '" +
-                              args.out + "' --out '" + args.movie + "' --fps " + exact(args.fps) +
+  const std::string command = python_script_command("organism_movie.py") + " '" + args.out +
+                              "' --out '" + args.movie + "' --fps " + exact(args.fps) +
                               (args.colour == "light" ? "" : " --colour " + args.colour);
   if (std::system((command + " >&2").c_str()) != 0)
     throw std::runtime_error("the movie script failed: " + command);
@@ -147,8 +148,8 @@ std::string make_movie(const ReplayArguments& args) {
 // Draws the pictures with jobs/draw_organism.py, which names every file it wrote on a line
 // "wrote PATH"; its other output goes to stderr so that --json's stdout stays JSON.
 std::vector<std::string> draw_pictures(const ReplayArguments& args) {
-  std::string command = "/usr/bin/python3 '" BENTHIC_SCRIPTS_DIR "/draw_organism.py' '" + args.out +
-                        "' --out '" + args.png + "' --colour " + args.colour;
+  std::string command = python_script_command("draw_organism.py") + " '" + args.out + "' --out '" +
+                        args.png + "' --colour " + args.colour;
   if (!args.times.empty()) {
     command += " --times ";
     for (std::size_t i = 0; i < args.times.size(); ++i)
@@ -348,7 +349,8 @@ void add_replay_command(CLI::App& app, const Console& console) {
       "are not: that is a determinism bug (or an evaluation stopped by the wall-clock budget "
       "guards.wall_seconds, which depends on the machine). --png draws, for each time, the side "
       "view (x-y, y up, the ground y = 0 marked) and the top view (x-z) of the organism with "
-      "jobs/draw_organism.py and /usr/bin/python3 (matplotlib, h5py); each time is drawn from "
+      "jobs/draw_organism.py (run by $BENTHIC_PYTHON, else the first python3 on PATH with "
+      "matplotlib and h5py, else /usr/bin/python3); each time is drawn from "
       "the frame nearest to it.\n"
       "Examples:\n"
       "  benthic replay results/quick/runs/nm0-1.h5 --out best.h5\n"

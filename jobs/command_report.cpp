@@ -20,6 +20,7 @@
 #include "jobs/grouping_arguments.hpp"
 #include "jobs/lineage.hpp"
 #include "jobs/shell_quote.hpp"
+#include "jobs/shipped_scripts.hpp"
 #include "jobs/stored_genome.hpp"
 
 namespace benthic {
@@ -99,10 +100,9 @@ Json best_organism(const Comparison& c, const RunGroup& group, const fs::path& w
     write_ancestry_csv(out, line);
   }
   j["lineage_csv"] = lineage_csv.string();
-  j["lineage_figures"] =
-      written_by("/usr/bin/python3 " + shell_quoted(BENTHIC_SCRIPTS_DIR "/plot_lineage.py") + " " +
-                 shell_quoted(best_run->file) + " " + shell_quoted(lineage_csv) + " --out " +
-                 shell_quoted(work / ("lineage-" + name)));
+  j["lineage_figures"] = written_by(python_script_command("plot_lineage.py") + " " +
+                                    shell_quoted(best_run->file) + " " + shell_quoted(lineage_csv) +
+                                    " --out " + shell_quoted(work / ("lineage-" + name)));
 
   // The organism: the run's own trajectory of that generation when it stored one, else a replay.
   fs::path trajectory;
@@ -150,8 +150,8 @@ void add_report_command(CLI::App& app, const Console& console) {
       "descriptor space), and for each group its best organism at the last generation (run, "
       "id, survival, descriptor, the genome as JSON), pictures of it (side and top views at "
       "four times) and its lineage (table and figure). Made with jobs/plot_runs.py, "
-      "plot_lineage.py, draw_organism.py and make_report.py (/usr/bin/python3: matplotlib, "
-      "h5py).\n"
+      "plot_lineage.py, draw_organism.py and make_report.py (run by $BENTHIC_PYTHON, else the "
+      "first python3 on PATH with matplotlib and h5py, else /usr/bin/python3).\n"
       "Examples:\n"
       "  benthic report results/paper --out paper.html\n"
       "  benthic report results/mr05 results/mr075 --out mutation.html --title 'Mutation rate'");
@@ -227,9 +227,9 @@ void add_report_command(CLI::App& app, const Console& console) {
     write_text(prefix.string() + "-tests.csv", tests_csv(c, o->generation));
     manifest["quartiles_csv"] = prefix.string() + "-quartiles.csv";
     manifest["tests_csv"] = prefix.string() + "-tests.csv";
-    manifest["figures"] = written_by(
-        "/usr/bin/python3 " + shell_quoted(BENTHIC_SCRIPTS_DIR "/plot_runs.py") + " --comparison " +
-        shell_quoted(work / "comparison.json") + " --out " + shell_quoted(prefix));
+    manifest["figures"] =
+        written_by(python_script_command("plot_runs.py") + " --comparison " +
+                   shell_quoted(work / "comparison.json") + " --out " + shell_quoted(prefix));
     manifest["best"] = Json::array();
     for (const RunGroup& g : c.grouping.groups) {
       Json best = best_organism(c, g, work, console);
@@ -241,12 +241,12 @@ void add_report_command(CLI::App& app, const Console& console) {
       all_trajectories += " " + shell_quoted(best["trajectory"].get<std::string>());
     for (Json& best : manifest["best"])
       best["pictures"] = written_by(
-          "/usr/bin/python3 " + shell_quoted(BENTHIC_SCRIPTS_DIR "/draw_organism.py") + " " +
+          python_script_command("draw_organism.py") + " " +
           shell_quoted(best["trajectory"].get<std::string>()) + " --out " +
           shell_quoted(best["pictures_directory"].get<std::string>()) + " --colour place" +
           (all_trajectories.empty() ? "" : " --extent-of" + all_trajectories));
     write_text(work / "report.json", manifest.dump(2));
-    run_or_throw("/usr/bin/python3 " + shell_quoted(BENTHIC_SCRIPTS_DIR "/make_report.py") + " " +
+    run_or_throw(python_script_command("make_report.py") + " " +
                  shell_quoted(work / "report.json") + " --out " + shell_quoted(o->out) +
                  " > /dev/null");
     console.out << "benthic report: wrote " << o->out << " (" << c.runs.size() << " runs, "

@@ -66,6 +66,12 @@ add_test(NAME jobs_disk_full COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/jobs/disk_full_
                                      $<TARGET_FILE:benthic> ${PROJECT_SOURCE_DIR})
 set_tests_properties(jobs_disk_full PROPERTIES LABELS "jobs;unit" SKIP_RETURN_CODE 77 TIMEOUT 300)
 
+# Installed to a temporary prefix from a copy of the build tree's rules, the copy deleted, then
+# used from another directory (77 is a skip: no Python with h5py and matplotlib).
+add_test(NAME jobs_install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/jobs/install_test.sh
+                                   ${PROJECT_BINARY_DIR})
+set_tests_properties(jobs_install PROPERTIES LABELS "jobs;unit" SKIP_RETURN_CODE 77 TIMEOUT 300)
+
 # MPI tests (label `mpi`): the farm under mpirun. The farm's gtest executable runs with 3 ranks
 # (rank 0 tests, the others serve as workers); tests/jobs/mpi_ranks_test.sh runs `benthic`
 # itself with 1, 2 and 3 ranks. Open MPI needs to be told it may run as root and oversubscribe
