@@ -20,7 +20,7 @@ constexpr AddCommand commands[] = {
     add_validate_command, add_job_command,    add_reference_command, add_run_command,
     add_compare_command,  add_resume_command, add_info_command,      add_simulate_command,
     add_replay_command,   add_export_command, add_genome_command,    add_lineage_command,
-    add_report_command,   add_plan_command,
+    add_report_command,   add_plan_command,   add_watch_command,
 };
 
 constexpr const char* description =

@@ -15,6 +15,7 @@
 #include "io/run_file.hpp"
 #include "io/trajectory_file.hpp"
 #include "jobs/commands.hpp"
+#include "jobs/progress_table.hpp"
 
 namespace benthic {
 namespace {
@@ -22,7 +23,7 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 struct InfoArguments {
-  std::string path;
+  std::vector<std::string> paths;
   bool json = false;
 };
 
@@ -295,6 +296,32 @@ void print_other(std::ostream& out, const Json& info) {
           << "\n";
 }
 
+// A file, or a directory that holds an experiment itself (not a directory of them).
+bool is_experiment_or_file(const std::filesystem::path& path) {
+  return !std::filesystem::is_directory(path) || std::filesystem::exists(path / "experiment.h5");
+}
+
+// The progress of many experiment directories as one table (or JSON: one object per directory,
+// as its status.json holds it).
+void print_progress_table(const Console& console, const std::vector<std::string>& paths,
+                          bool json) {
+  std::vector<DirectoryProgress> directories;
+  for (const std::filesystem::path& dir : experiment_directories({paths.begin(), paths.end()}))
+    directories.push_back(read_directory_progress(dir));
+  if (!json) {
+    console.out << progress_table(directories) << std::flush;
+    return;
+  }
+  Json all = Json::array();
+  for (const DirectoryProgress& d : directories) {
+    Json status{{"directory", d.directory.string()}};
+    const Json stored = status_json(d.progress);
+    for (const auto& [key, value] : stored.items()) status[key] = value;
+    all.push_back(status);
+  }
+  console.out << all.dump(2) << std::endl;
+}
+
 }  // namespace
 
 void add_info_command(CLI::App& app, const Console& console) {
@@ -307,12 +334,25 @@ void add_info_command(CLI::App& app, const Console& console) {
       "its statistics per generation; for a checkpoint or a trajectory what it is of.\n\n"
       "Every file is read through the same checks as `benthic resume`: a damaged, truncated or "
       "foreign file (or one that is not HDF5) is reported by name with what is wrong, and the "
-      "exit status is 1.");
-  command->add_option("PATH", args->path, "an experiment directory, or a benthic .h5 file")
+      "exit status is 1.\n\n"
+      "Several experiment directories (an array job's DIR/task-*), or a directory of them, "
+      "give one table instead: a row per run with its status, generations, best survival so "
+      "far, evaluations per second, elapsed and time left, as each directory's status.json "
+      "holds them, and a line per directory and for all together. A directory whose job died "
+      "without closing it shows `killed`. `benthic watch` refreshes that table.");
+  command
+      ->add_option("PATH", args->paths,
+                   "an experiment directory, or a benthic .h5 file; several directories (or a "
+                   "directory of experiment directories) give one progress table")
       ->required();
   command->add_flag("--json", args->json, "print the same as JSON");
   command->callback([args, console] {
-    const Json info = info_of(args->path);
+    if (args->paths.size() > 1 || !is_experiment_or_file(args->paths.front())) {
+      print_progress_table(console, args->paths, args->json);
+      return;
+    }
+    const std::string& path = args->paths.front();
+    const Json info = info_of(path);
     if (args->json) {
       console.out << info.dump(2) << std::endl;
     } else if (info["kind"] == "experiment") {
@@ -323,8 +363,7 @@ void add_info_command(CLI::App& app, const Console& console) {
       print_other(console.out, info);
     }
     if (info.value("damaged", false))
-      throw std::runtime_error(args->path +
-                               ": some run files or checkpoints are damaged (see above)");
+      throw std::runtime_error(path + ": some run files or checkpoints are damaged (see above)");
   });
 }
 

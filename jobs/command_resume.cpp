@@ -14,6 +14,7 @@ namespace {
 struct ResumeArguments {
   std::string directory;
   std::vector<std::string> overrides;
+  ConsoleOptions console;
 };
 
 }  // namespace
@@ -32,7 +33,8 @@ void add_resume_command(CLI::App& app, const Console& console) {
       "kill is restored from its mirror. Only evolution.generations may be changed, and only "
       "increased (--set evolution.generations=N extends every run); any other difference from "
       "the stored job or from a checkpoint's is refused, listing the keys. A finished "
-      "experiment with nothing more to do exits with 0.");
+      "experiment with nothing more to do exits with 0. Progress is printed as by `benthic run` "
+      "(--quiet, --progress), and DIR/events.jsonl gets a resume line.");
   command->add_option("DIR", args->directory, "the experiment's directory (benthic run --out)")
       ->required();
   command
@@ -41,6 +43,7 @@ void add_resume_command(CLI::App& app, const Console& console) {
           "change the stored job; only evolution.generations=N (more than before) is accepted")
       ->type_name("evolution.generations=N")
       ->allow_extra_args(false);
+  add_console_arguments(*command, args->console);
   command->callback([args, console] {
     ResumedExperiment resumed = ExperimentStore::resume(
         args->directory, args->overrides, h5::current_provenance(BENTHIC_VERSION, process_count()));
@@ -64,8 +67,8 @@ void add_resume_command(CLI::App& app, const Console& console) {
     console.out << "benthic resume: " << waiting << " of " << resumed.runs.size()
                 << " runs to continue, " << process_count() << " process(es)" << std::endl;
     const std::size_t count = resumed.runs.size();
-    if (!evolve_and_store(std::move(resumed.runs), resumed.job, resumed.store, console.out,
-                          console.err))
+    if (!evolve_and_store(std::move(resumed.runs), resumed.job, resumed.store,
+                          SessionStart::resumed, args->console, console.out, console.err))
       throw std::runtime_error("stopped by signal " + std::to_string(stop_signal()) +
                                " before the job finished; every run is checkpointed: continue "
                                "with `benthic resume " +

@@ -17,6 +17,7 @@ struct RunArguments {
   JobArguments job;
   std::string out;
   bool force = false;
+  ConsoleOptions console;
 };
 
 }  // namespace
@@ -29,8 +30,12 @@ void add_run_command(CLI::App& app, const Console& console) {
       "Evolve every run of a job: each condition with each of its seeds. Without mpirun (or with "
       "one rank) every evaluation runs in this process; under `mpirun -np N` rank 0 runs the "
       "genetic algorithm of every run and ranks 1..N-1 evaluate genomes. One progress line is "
-      "printed per generation of each run, and an overall line (runs done, evaluations per "
-      "second, time left) that DIR/status.json also holds (docs/mpi-farm.md).\n\n"
+      "printed per generation of each run (each line stamped with the UTC time), and an overall "
+      "line (runs done, evaluations per second, elapsed, time left, learnt from the evaluation "
+      "times seen) that DIR/status.json also holds; --quiet prints only the overall lines, "
+      "--progress=bar a bar instead. DIR/events.jsonl gets a JSON line per generation of each "
+      "run and per start, stop and failure, for `tail -f` or a script; `benthic watch DIR` "
+      "follows the runs (docs/mpi-farm.md).\n\n"
       "Writes DIR/experiment.h5 (the job and the table of runs), DIR/runs/<run>.h5 (every "
       "generation), DIR/checkpoints/<run>/ (to continue with `benthic resume DIR`), "
       "DIR/trajectories/<run>/ (replays for ParaView) and DIR/status.json. Inspect them with "
@@ -45,6 +50,7 @@ void add_run_command(CLI::App& app, const Console& console) {
   command->add_flag("--force", args->force,
                     "start over in an output directory that already holds an experiment, "
                     "deleting its results");
+  add_console_arguments(*command, args->console);
   command->callback([args, console] {
     const ResolvedJob job = load_job(args->job.path, args->job.overrides);
     const JobParams& p = job.params;
@@ -60,7 +66,8 @@ void add_run_command(CLI::App& app, const Console& console) {
                 << enum_name(p.preset) << " preset), " << process_count()
                 << " process(es), results in " << out.string() << std::endl;
     const std::size_t count = runs.size();
-    if (!evolve_and_store(std::move(runs), p, store, console.out, console.err))
+    if (!evolve_and_store(std::move(runs), p, store, SessionStart::started, args->console,
+                          console.out, console.err))
       throw std::runtime_error("stopped by signal " + std::to_string(stop_signal()) +
                                " before the job finished; every run is checkpointed: continue "
                                "with `benthic resume " +

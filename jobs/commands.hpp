@@ -16,6 +16,8 @@ class App;
 
 namespace benthic {
 
+struct ConsoleOptions;
+
 // Where a subcommand prints: the process's console, or string streams in tests.
 struct Console {
   std::ostream& out;
@@ -38,6 +40,7 @@ void add_genome_command(CLI::App& app, const Console& console);
 void add_lineage_command(CLI::App& app, const Console& console);
 void add_report_command(CLI::App& app, const Console& console);
 void add_plan_command(CLI::App& app, const Console& console);
+void add_watch_command(CLI::App& app, const Console& console);
 
 // The job a subcommand works on: the JOB.toml positional and its repeatable --set overrides.
 struct JobArguments {
@@ -45,6 +48,9 @@ struct JobArguments {
   std::vector<std::string> overrides;
 };
 void add_job_arguments(CLI::App& command, JobArguments& arguments);
+
+// --quiet and --progress=lines|bar of the commands that evolve (jobs/console_arguments.cpp).
+void add_console_arguments(CLI::App& command, ConsoleOptions& options);
 
 // Exit statuses: 0 success, 1 the command failed (an invalid job, ...), 2 a usage error.
 inline constexpr int exit_failure = 1;

@@ -26,6 +26,8 @@
 #include "io/trajectory_file.hpp"
 #include "jobs/console_progress.hpp"
 #include "jobs/evaluator_factory.hpp"
+#include "jobs/experiment_monitor.hpp"
+#include "jobs/status_file.hpp"
 #include "jobs/stop_signal.hpp"
 
 namespace benthic {
@@ -310,24 +312,21 @@ ExperimentRecord record_from_run_files(const ExperimentLayout& layout, const std
   return record;
 }
 
-// Fans the driver's events out to the store first (so nothing is printed that is not stored),
-// then to the console.
-class StoreThenConsole final : public ExperimentObserver {
+// Fans the driver's events out in order: the store first (so nothing is announced that is not
+// stored), then the monitor (events.jsonl, status.json), then the console.
+class ObserversInOrder final : public ExperimentObserver {
  public:
-  StoreThenConsole(ExperimentObserver& store, ExperimentObserver& console)
-      : store_(store), console_(console) {}
+  explicit ObserversInOrder(std::vector<ExperimentObserver*> observers)
+      : observers_(std::move(observers)) {}
   void generation_scored(const Run& run, const GenerationStats& stats) override {
-    store_.generation_scored(run, stats);
-    console_.generation_scored(run, stats);
+    for (ExperimentObserver* o : observers_) o->generation_scored(run, stats);
   }
   void run_advanced(const Run& run) override {
-    store_.run_advanced(run);
-    console_.run_advanced(run);
+    for (ExperimentObserver* o : observers_) o->run_advanced(run);
   }
 
  private:
-  ExperimentObserver& store_;
-  ExperimentObserver& console_;
+  std::vector<ExperimentObserver*> observers_;
 };
 
 }  // namespace
@@ -423,7 +422,8 @@ ExperimentStore ExperimentStore::create(const std::filesystem::path& directory,
                              "`benthic resume " +
                              directory.string() +
                              "`, or start it over with --force (deleting its results)");
-  for (const char* name : {"experiment.h5", "status.json", "runs", "checkpoints", "trajectories"})
+  for (const char* name :
+       {"experiment.h5", "status.json", "events.jsonl", "runs", "checkpoints", "trajectories"})
     std::filesystem::remove_all(directory / name);
 
   ExperimentRecord record;
@@ -522,7 +522,7 @@ ResumedExperiment ExperimentStore::resume(const std::filesystem::path& directory
       std::all_of(runs.begin(), runs.end(), [](const Run& r) { return r.finished(); });
   ExperimentStore store(std::move(layout), std::move(lock), job, std::move(record),
                         provenance.program_version);
-  store.write_status(all_finished ? "finished" : "running");
+  write_stored_status(store.layout_, store.record_, runs, all_finished ? "finished" : "running");
   return {std::move(store), job, std::move(runs), std::move(notes), all_finished};
 }
 
@@ -568,35 +568,17 @@ void ExperimentStore::run_advanced(const Run& run) {
   entry.generations_done = run.generation();
   entry.status = run.finished() ? RunStatus::finished : RunStatus::running;
   write_experiment_file(layout_.experiment_file(), record_);
-  write_status("running");
 }
 
-void ExperimentStore::close(bool all_finished) {
+void ExperimentStore::close() {
   for (RunEntry& entry : record_.runs)
     if (entry.status != RunStatus::finished) entry.status = RunStatus::stopped;
   write_experiment_file(layout_.experiment_file(), record_);
-  write_status(all_finished ? "finished" : "stopped");
 }
 
+// The progress the table of runs holds; the monitor adds the rates while the job runs.
 void ExperimentStore::write_status(const std::string& state) const {
-  nlohmann::ordered_json runs = nlohmann::ordered_json::array();
-  std::size_t done = 0;
-  for (const RunEntry& entry : record_.runs) {
-    done += entry.status == RunStatus::finished ? 1 : 0;
-    runs.push_back({{"name", entry.spec.name()},
-                    {"condition", entry.spec.condition},
-                    {"seed", entry.spec.seed},
-                    {"status", enum_name(entry.status)},
-                    {"generations_done", entry.generations_done}});
-  }
-  const nlohmann::ordered_json status{{"experiment", record_.name},
-                                      {"state", state},
-                                      {"updated", h5::utc_now()},
-                                      {"generations", record_.generations},
-                                      {"runs_total", record_.runs.size()},
-                                      {"runs_done", done},
-                                      {"runs", runs}};
-  h5::write_file_atomically(layout_.status_file(), status.dump(2) + "\n", h5::Durability::process);
+  write_status_file(layout_.status_file(), progress_of_record(record_, state));
 }
 
 std::string ExperimentStore::summary() const {
@@ -609,14 +591,16 @@ std::string ExperimentStore::summary() const {
       << " checkpoint(s) of each run (benthic resume " << dir << ")\n";
   if (job_.output.trajectory_every > 0)
     out << "  trajectories/<run>/     replays of best genomes: open the .xmf files in ParaView\n";
-  out << "  status.json             progress\n"
+  out << "  status.json             progress (benthic watch " << dir << ")\n"
+      << "  events.jsonl            a JSON line per generation, start, stop (tail -f)\n"
       << "inspect with `benthic info " << dir << "` (or `benthic info " << dir
       << "/runs/<run>.h5`); read with h5py as docs/hdf5-schema.md describes";
   return out.str();
 }
 
 bool evolve_and_store(std::vector<Run> runs, const JobParams& job, ExperimentStore& store,
-                      std::ostream& out, std::ostream& err) {
+                      SessionStart start, const ConsoleOptions& console, std::ostream& out,
+                      std::ostream& err) {
   // A first signal stops at the next step of the evaluation in this process (the serial
   // evaluator drops it: resume does it again) or at the next result of the farm; a second one
   // ends the process at once, leaving what a kill leaves, which resume continues.
@@ -630,8 +614,9 @@ bool evolve_and_store(std::vector<Run> runs, const JobParams& job, ExperimentSto
     ~PollNoMore() { set_simulation_interrupt(nullptr); }
   } poll_no_more;
   auto evaluator = make_evaluator(job, stop_requested, err);
-  ConsoleProgress progress(out, runs, job.evo.evolution.generations);
-  StoreThenConsole observers(store, progress);
+  ExperimentMonitor monitor(store.layout(), store.record(), runs, start, process_count());
+  ConsoleProgress progress(out, runs, console, [&monitor] { return monitor.progress(); });
+  ObserversInOrder observers({&store, &monitor, &progress});
   ExperimentDriver driver(std::move(runs), *evaluator, observers);
   bool finished = false;
   try {
@@ -639,8 +624,18 @@ bool evolve_and_store(std::vector<Run> runs, const JobParams& job, ExperimentSto
   } catch (const SimulationInterrupted&) {
     // In a best genome's trajectory (ExperimentStore::generation_scored): that generation has no
     // checkpoint yet, so resume scores it again, as after a kill at that instant.
+  } catch (const std::exception& e) {
+    progress.close();
+    try {
+      monitor.failed(e.what());
+    } catch (const std::exception&) {
+      // The same full disk, most likely: the job's own error is the one to report.
+    }
+    throw;
   }
-  store.close(finished);
+  progress.close();
+  store.close();
+  monitor.close(finished, stop_signal());
   return finished;
 }
 

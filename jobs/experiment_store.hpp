@@ -7,6 +7,7 @@
 //   DIR/trajectories/<run>/gen-NNNNN.h5 + .xmf   the best genome of every
 //                                        output.trajectory_every-th generation and of the last
 //   DIR/status.json                       progress: runs done, generations per run, state
+//   DIR/events.jsonl                      one line per generation, start, stop... (appended)
 //
 // ExperimentStore observes the ExperimentDriver: a scored generation is appended to its run file
 // (and replayed into a trajectory when due); an advanced run is checkpointed, then experiment.h5
@@ -29,6 +30,7 @@
 #include "io/experiment_file.hpp"
 #include "io/h5/provenance.hpp"
 #include "io/job_params.hpp"
+#include "jobs/console_options.hpp"
 #include "jobs/experiment.hpp"
 
 namespace benthic {
@@ -39,6 +41,7 @@ struct ExperimentLayout {
 
   std::filesystem::path experiment_file() const { return directory / "experiment.h5"; }
   std::filesystem::path status_file() const { return directory / "status.json"; }
+  std::filesystem::path events_file() const { return directory / "events.jsonl"; }
   std::filesystem::path lock_file() const { return directory / ".benthic.lock"; }
   // runs/<name>.h5, as experiment.h5 lists it (relative to the directory).
   static std::string run_file_name(const RunSpec& run) { return "runs/" + run.name() + ".h5"; }
@@ -105,7 +108,7 @@ class ExperimentStore final : public ExperimentObserver {
   void generation_scored(const Run& run, const GenerationStats& stats) override;
   void run_advanced(const Run& run) override;
   // After the driver returned: the runs that are not finished are marked stopped.
-  void close(bool all_finished);
+  void close();
 
   const ExperimentLayout& layout() const { return layout_; }
   const ExperimentRecord& record() const { return record_; }
@@ -134,10 +137,15 @@ struct ResumedExperiment {
   bool all_finished = false;
 };
 
+// How a session began: a new experiment (`benthic run`) or a continued one (`benthic resume`).
+enum class SessionStart { started, resumed };
+
 // Evolves `runs` to the end of the job, or until a stop signal (SIGTERM, SIGUSR1, SIGINT),
-// storing everything in `store` and printing one progress line per generation on `out`. Returns
-// true when every run finished.
+// storing everything in `store`, following it in events.jsonl and status.json
+// (jobs/experiment_monitor.hpp) and printing progress on `out` as `console` asks. Returns true
+// when every run finished.
 bool evolve_and_store(std::vector<Run> runs, const JobParams& job, ExperimentStore& store,
-                      std::ostream& out, std::ostream& err);
+                      SessionStart start, const ConsoleOptions& console, std::ostream& out,
+                      std::ostream& err);
 
 }  // namespace benthic

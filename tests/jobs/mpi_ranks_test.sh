@@ -132,6 +132,11 @@ print(f"{failed} evaluations failed their step budget, each with its reason, ali
 EOF
 }
 
+# The console's lines without the UTC time stamp each progress line starts with.
+without_stamps() {
+  sed -E 's/^[0-9]{4}-[0-9]{2}-[0-9]{2}T[0-9]{2}:[0-9]{2}:[0-9]{2}Z //' "$1"
+}
+
 rank_independence() {
   write_job "$work/small.toml" 3
   local label
@@ -143,8 +148,8 @@ rank_independence() {
       mpi "${label#np}" run "$work/small.toml" "${out[@]}" >"$work/$label.log" 2>&1
     fi || { cat "$work/$label.log" >&2; fail "$label: benthic run failed"; }
     check_clean "$work/$label.log"
-    # Generation lines in any order (runs interleave differently), without the timing tail.
-    grep '^run ' "$work/$label.log" | sed 's/ *|.*//' | sort >"$work/$label.lines"
+    # Generation lines in any order (runs interleave differently), without their time stamps.
+    without_stamps "$work/$label.log" | grep '^run ' | sort >"$work/$label.lines"
   done
   [ "$(wc -l <"$work/serial.lines")" -eq 6 ] || fail "expected 6 generation lines (2 runs x 3)"
   for label in np1 np2 np3; do
@@ -154,7 +159,7 @@ rank_independence() {
     compgen -G "$work/serial/runs/*.h5" >/dev/null || fail "benthic run stored no runs/*.h5"
     compare_stores "$work/serial" "$work/np1" "$work/np2" "$work/np3" || fail "stored files differ"
     check_status "$work/np3" finished || fail "np3: status.json"
-    grep -q '^== 2/2 runs done, 6/6 generations, .* evaluations/s, .* s left$' "$work/np3.log" ||
+    without_stamps "$work/np3.log" | grep -q '^== 2/2 runs done, 6/6 generations, .* evaluations/s, .* elapsed, about 0 s left$' ||
       { cat "$work/np3.log" >&2; fail "np3: no final overall progress line"; }
     check_comparison_catches_changes "$work/np3"
     failed_evaluations_are_stored_alike
@@ -199,7 +204,7 @@ import h5py
 directory, state = pathlib.Path(sys.argv[1]), sys.argv[2]
 status = json.loads((directory / "status.json").read_text())
 problems = []
-keys = ["experiment", "state", "updated", "generations", "runs_total", "runs_done", "runs"]
+keys = ["experiment", "state", "updated", "generations", "runs_total", "runs_done", "overall", "runs"]
 if list(status) != keys:
     problems.append(f"keys {list(status)}, expected {keys}")
 if status["state"] != state:
@@ -270,7 +275,7 @@ stop_with() {
   "$mpiexec" -np 3 "$benthic" run "$work/stop.toml" --out "$dir" >"$log" 2>&1 &
   local mpirun_pid=$!
   local waited=0
-  until grep -q '^run ' "$log" 2>/dev/null; do
+  until without_stamps "$log" 2>/dev/null | grep -q '^run '; do
     kill -0 $mpirun_pid 2>/dev/null || { cat "$log" >&2; fail "the job ended early"; }
     sleep 0.2
     waited=$((waited + 1))

@@ -126,6 +126,20 @@ bool timing_or_provenance(const std::string& path) {
   return false;
 }
 
+// status.json without what depends on the clock or on the session (an interrupted job's resume
+// counts only its own evaluations).
+nlohmann::json without_timings(nlohmann::json status) {
+  const auto strip = [](nlohmann::json& figures) {
+    for (const char* key :
+         {"evaluations", "evaluations_per_second", "elapsed_seconds", "seconds_left"})
+      figures.erase(key);
+  };
+  status.erase("updated");
+  strip(status["overall"]);
+  for (nlohmann::json& run : status["runs"]) strip(run);
+  return status;
+}
+
 // Every file of an experiment directory but the lock, relative to it.
 std::set<std::string> files_of(const fs::path& dir) {
   std::set<std::string> files;
@@ -157,10 +171,11 @@ std::string differences(const fs::path& a, const fs::path& b) {
       for (const auto& [path, digest] : db)
         if (!da.count(path)) report += f + ": " + path + " only in " + b.string() + "\n";
     } else if (f == "status.json") {
-      auto ja = nlohmann::json::parse(text_of(a / f)), jb = nlohmann::json::parse(text_of(b / f));
-      ja.erase("updated");
-      jb.erase("updated");
+      const auto ja = without_timings(nlohmann::json::parse(text_of(a / f)));
+      const auto jb = without_timings(nlohmann::json::parse(text_of(b / f)));
       if (ja != jb) report += f + " differs\n";
+    } else if (f == "events.jsonl") {
+      // Times, and a resumed job's own lines (stop, resume, generations done again).
     } else if (text_of(a / f) != text_of(b / f)) {
       report += f + " differs\n";
     }
