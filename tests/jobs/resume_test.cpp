@@ -8,9 +8,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <thread>
 
 #include "engine/core/random.hpp"
@@ -311,6 +313,19 @@ TEST_F(Resume, AJobStoppedBySigtermSaysHowToResumeAndResumesToTheSame) {
   const Outcome resumed = resume();
   ASSERT_EQ(resumed.status, 0) << resumed.output;
   EXPECT_EQ(differences(reference_dir(), dir()), "");
+  // events.jsonl: the start, the stop with its signal, then the resume and the finish.
+  std::vector<nlohmann::json> events;
+  std::istringstream lines(text_of(dir() / "events.jsonl"));
+  for (std::string line; std::getline(lines, line);) events.push_back(nlohmann::json::parse(line));
+  ASSERT_GE(events.size(), 4u);
+  EXPECT_EQ(events.front()["event"], "start");
+  const auto stop = std::find_if(events.begin(), events.end(),
+                                 [](const nlohmann::json& e) { return e["event"] == "stop"; });
+  ASSERT_NE(stop, events.end());
+  EXPECT_EQ((*stop)["signal"], SIGTERM);
+  ASSERT_NE(stop + 1, events.end());
+  EXPECT_EQ((*(stop + 1))["event"], "resume");
+  EXPECT_EQ(events.back()["event"], "finish");
 }
 
 // One evaluation of seconds (dt = 1e-5: a seed living 41.7 time units takes 4.2 M steps, 5 s
