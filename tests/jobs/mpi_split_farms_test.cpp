@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "io/job_file.hpp"
+#include "jobs/console_options.hpp"
 #include "jobs/evaluator_factory.hpp"
 #include "jobs/experiment.hpp"
 #include "jobs/experiment_store.hpp"
@@ -51,7 +52,9 @@ void run_experiment(const fs::path& directory, std::optional<MPI_Comm> farm) {
   for (const RunSpec& spec : expand_runs(job.experiment))
     runs.emplace_back(spec, job.evo, job.world);
   std::ostringstream progress;
-  ASSERT_TRUE(evolve_and_store(std::move(runs), job, store, farm, progress)) << directory;
+  ASSERT_TRUE(evolve_and_store(std::move(runs), job, store, farm, SessionStart::started,
+                               ConsoleOptions{}, progress))
+      << directory;
 }
 
 // A directory every rank agrees on: made by world rank 0, its name broadcast.
