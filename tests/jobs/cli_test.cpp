@@ -174,7 +174,7 @@ TEST(Cli, JobPrintsTheResolvedJobAsTomlThatReadsBackTheSame) {
   const Outcome job = run({"job", shipped("quickstart.toml"), "--set", "evolution.population=30"});
   EXPECT_EQ(job.status, 0) << job.err;
   EXPECT_THAT(job.out, AllOf(HasSubstr("preset = \"paper\"  # file"), HasSubstr("[guards]"),
-                             HasSubstr("# command line"), HasSubstr("duration      = 100.0")));
+                             HasSubstr("# command line"), HasSubstr("duration         = 100.0")));
   const ResolvedJob expected = load_job(shipped("quickstart.toml"), {"evolution.population=30"});
   EXPECT_EQ(job_to_json(parse_job(job.out, "printed.toml").params), job_to_json(expected.params));
 }
@@ -235,7 +235,7 @@ TEST(CliBinary, ExitStatusesAndOutput) {
   EXPECT_THAT(invalid.out, HasSubstr("benthic: " + bad.path() + ": 1 error"));
   const Outcome job = run_binary("job " + shipped("quickstart.toml") + " --set world.seed=7");
   EXPECT_EQ(job.status, 0);
-  EXPECT_THAT(job.out, HasSubstr("seed          = 7"));
+  EXPECT_THAT(job.out, HasSubstr("seed             = 7"));
   EXPECT_EQ(run_binary("").status, 2);
 }
 
