@@ -10,6 +10,7 @@
 #include "io/run_file.hpp"
 #include "jobs/experiment.hpp"
 #include "jobs/experiment_store.hpp"
+#include "jobs/farm_model.hpp"
 
 namespace benthic {
 namespace {
@@ -138,7 +139,8 @@ CostPlan plan_job(const JobParams& job, int workers, const EvaluationTimeModel& 
       if (condition.uses_novelty()) {
         // k nearest neighbours of every individual among the archive and the population.
         const double archive = archive_growth(job) * g;
-        p.master_seconds += population * (archive + population) * dimension * 1e-9;
+        p.master_seconds +=
+            population * (archive + population) * dimension * MasterCosts{}.per_novelty_value;
         archive_values += archive_growth(job) * dimension;
       }
     }

@@ -16,9 +16,14 @@ namespace benthic {
 
 // The master's costs, in seconds of its one core.
 struct MasterCosts {
-  double per_result = 20e-6;        // receive, decode and record a result; send the next task
-  double per_generation = 0.07;     // breed, append to the run file, checkpoint (fsync) one run
-  double per_novelty_value = 1e-9;  // k-NN scoring: per individual x candidate x descriptor value
+  double per_result = 20e-6;     // receive, decode and record a result; send the next task
+  double per_generation = 0.07;  // breed, append to the run file, checkpoint (fsync) one run
+  // k-NN scoring, per individual x candidate x descriptor value. Computing every distance costs
+  // 0.33-1.1 ns (cache-resident archive to 30,000 Nm2 entries); distances stopped once they
+  // cannot be among the k nearest (evo/novelty.cpp) 0.13-0.15 ns, on real Nm2 descriptors of a
+  // small archive and on synthetic ones of large archives (tests/bench/novelty_bench). Twice
+  // that, as a margin for archives less alike than those.
+  double per_novelty_value = 0.3e-9;
   double archive_growth = 0.5;  // archive entries per generation, as a fraction of the population
 };
 
