@@ -20,7 +20,7 @@ constexpr AddCommand commands[] = {
     add_validate_command, add_job_command,    add_reference_command, add_run_command,
     add_compare_command,  add_resume_command, add_info_command,      add_simulate_command,
     add_replay_command,   add_export_command, add_genome_command,    add_lineage_command,
-    add_report_command,   add_plan_command,
+    add_report_command,   add_plan_command,   add_watch_command,
 };
 
 constexpr const char* description =
@@ -152,8 +152,9 @@ int run_commands(const std::vector<std::string>& args, const Console& console) {
   return 0;
 }
 
-int run_cli(int argc, char** argv) {
-  return run_commands(std::vector<std::string>(argv, argv + argc), Console{std::cout, std::cerr});
+int run_cli(int argc, char** argv, std::optional<MPI_Comm> farm) {
+  return run_commands(std::vector<std::string>(argv, argv + argc),
+                      Console{std::cout, std::cerr, farm});
 }
 
 }  // namespace benthic

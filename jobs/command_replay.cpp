@@ -30,8 +30,11 @@
 #include "io/trajectory_file.hpp"
 #include "jobs/cli_checks.hpp"
 #include "jobs/commands.hpp"
+#include "jobs/descriptors_json.hpp"
 #include "jobs/evaluator_factory.hpp"
+#include "jobs/shipped_scripts.hpp"
 #include "jobs/stored_genome.hpp"
+#include "jobs/trajectory_recording.hpp"
 
 namespace benthic {
 namespace {
@@ -101,7 +104,7 @@ struct Replay {
   bool trace_agrees() const {
     return traced.failed == evaluation.failed &&
            (traced.failed || same_bits(traced.survival, evaluation.survival)) &&
-           !first_difference(descriptor_values(traced.descriptors, descriptor),
+           !first_difference(shape_of(descriptor).values(traced.descriptors),
                              evaluation.descriptor);
   }
   bool identical(const Evaluation& stored) const {
@@ -136,8 +139,8 @@ void check_paths(const ReplayArguments& args) {
 
 // The movie, made by jobs/organism_movie.py from the trajectory just written.
 std::string make_movie(const ReplayArguments& args) {
-  const std::string command = "/usr/bin/python3 '" BENTHIC_SCRIPTS_DIR "/organism_movie.py' '" +
-                              args.out + "' --out '" + args.movie + "' --fps " + exact(args.fps) +
+  const std::string command = python_script_command("organism_movie.py") + " '" + args.out +
+                              "' --out '" + args.movie + "' --fps " + exact(args.fps) +
                               (args.colour == "light" ? "" : " --colour " + args.colour);
   if (std::system((command + " >&2").c_str()) != 0)
     throw std::runtime_error("the movie script failed: " + command);
@@ -147,8 +150,8 @@ std::string make_movie(const ReplayArguments& args) {
 // Draws the pictures with jobs/draw_organism.py, which names every file it wrote on a line
 // "wrote PATH"; its other output goes to stderr so that --json's stdout stays JSON.
 std::vector<std::string> draw_pictures(const ReplayArguments& args) {
-  std::string command = "/usr/bin/python3 '" BENTHIC_SCRIPTS_DIR "/draw_organism.py' '" + args.out +
-                        "' --out '" + args.png + "' --colour " + args.colour;
+  std::string command = python_script_command("draw_organism.py") + " '" + args.out + "' --out '" +
+                        args.png + "' --colour " + args.colour;
   if (!args.times.empty()) {
     command += " --times ";
     for (std::size_t i = 0; i < args.times.size(); ++i)
@@ -176,7 +179,7 @@ Replay replay(const ReplayArguments& args, const Chosen& chosen) {
   const JobParams& job = chosen.job;
   const Individual& ind = chosen.individual;
   Replay r;
-  r.descriptor = Run(chosen.header.spec, job.evo, RunState{}).descriptor();
+  r.descriptor = parse_condition(chosen.header.spec.condition, job.evo.novelty).descriptor;
   r.evaluation = evaluate_genome(job.world, ind.genome, r.descriptor, job.guards);
 
   TrajectoryInfo info;
@@ -219,23 +222,19 @@ Json report_json(const ReplayArguments& args, const Chosen& c, const Replay& r) 
   j["chosen"] = c.best ? "best" : "id";
   j["preset"] = enum_name(job.preset);
   j["world_seed"] = job.world.simulation.seed;
-  j["descriptor"] = std::string(descriptor_name(r.descriptor));
+  j["descriptor"] = std::string(shape_of(r.descriptor).name);
   j["replayed"] = evaluation_json(r.evaluation);
   j["stored"] = evaluation_json(stored);
   j["stored"]["needs_evaluation"] = c.individual.needs_evaluation;
   j["stored"]["result_source"] = value_of(c.individual.result_source);
-  j["trajectory_simulation"] = {{"survival", t.survival},
-                                {"stop", enum_name(t.stop)},
-                                {"failed", t.failed},
-                                {"failure", t.failure},
-                                {"steps", t.steps},
-                                {"max_cells", t.max_cells},
-                                {"descriptors",
-                                 {{"snapshot_times", job.world.descriptors.snapshot_times},
-                                  {"image_size", job.world.descriptors.image_size},
-                                  {"nm0", t.descriptors.nm0},
-                                  {"nm1", t.descriptors.nm1},
-                                  {"nm2", t.descriptors.nm2}}}};
+  j["trajectory_simulation"] = {
+      {"survival", t.survival},
+      {"stop", enum_name(t.stop)},
+      {"failed", t.failed},
+      {"failure", t.failure},
+      {"steps", t.steps},
+      {"max_cells", t.max_cells},
+      {"descriptors", descriptors_json(job.world.descriptors, t.descriptors)}};
   j["match"] = {{"survival", r.survival_matches(stored)},
                 {"descriptor", r.descriptor_matches(stored)},
                 {"failure", r.failure_matches(stored)},
@@ -286,7 +285,7 @@ void print_text(std::ostream& out, const ReplayArguments& args, const Chosen& c,
   out << "compared with the run file, bit for bit:\n";
   out << "  survival    replayed " << exact(r.evaluation.survival) << ", stored "
       << exact(stored.survival) << ": " << verdict(r.survival_matches(stored)) << "\n";
-  out << "  descriptor  " << descriptor_name(r.descriptor) << ", " << r.evaluation.descriptor.size()
+  out << "  descriptor  " << shape_of(r.descriptor).name << ", " << r.evaluation.descriptor.size()
       << " values replayed, " << stored.descriptor.size()
       << " stored: " << verdict(r.descriptor_matches(stored));
   if (const auto i = first_difference(r.evaluation.descriptor, stored.descriptor)) {
@@ -347,7 +346,8 @@ void add_replay_command(CLI::App& app, const Console& console) {
       "are not: that is a determinism bug (or an evaluation stopped by the wall-clock budget "
       "guards.wall_seconds, which depends on the machine). --png draws, for each time, the side "
       "view (x-y, y up, the ground y = 0 marked) and the top view (x-z) of the organism with "
-      "jobs/draw_organism.py and /usr/bin/python3 (matplotlib, h5py); each time is drawn from "
+      "jobs/draw_organism.py (run by $BENTHIC_PYTHON, else the first python3 on PATH with "
+      "matplotlib and h5py, else /usr/bin/python3); each time is drawn from "
       "the frame nearest to it.\n"
       "Examples:\n"
       "  benthic replay results/quick/runs/nm0-1.h5 --out best.h5\n"

@@ -2,15 +2,25 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 #include "evo/condition.hpp"
 #include "io/run_file.hpp"
 #include "jobs/experiment.hpp"
 #include "jobs/experiment_store.hpp"
+#include "jobs/farm_model.hpp"
 
 namespace benthic {
 namespace {
+
+// A number as short as it reads: 82.5, not 82.500000.
+std::string shortest_text(double value) {
+  std::ostringstream text;
+  text << std::setprecision(4) << value;
+  return text.str();
+}
 
 constexpr int kTail = 5;  // generations whose mean stands for the generations past a pilot
 // Bytes of one stored individual row besides its descriptor, and of one live cell in a worker
@@ -51,7 +61,7 @@ EvaluationTimeModel default_time_model(const JobParams& job) {
   m.bytes_per_row = 0;  // from the descriptor dimension, in plan_job
   m.source =
       "default model: 5 ms per evaluation at generation 0, 20 ms more per generation, at most " +
-      std::to_string(m.max_seconds) + " s (a guess; measure a pilot and use --from)";
+      shortest_text(m.max_seconds) + " s (a guess; measure a pilot and use --from)";
   return m;
 }
 
@@ -122,13 +132,15 @@ CostPlan plan_job(const JobParams& job, int workers, const EvaluationTimeModel& 
       generation_evaluations += n;
       generation_cpu += n * times.at(g);
       const Condition condition = parse_condition(run.condition, job.evo.novelty);
-      const double dimension = static_cast<double>(stored_descriptor_dimension(run.condition, job));
+      const double dimension =
+          static_cast<double>(stored_descriptor_dimension(run.condition, job.world.descriptors));
       rows_bytes += population *
                     (times.bytes_per_row > 0 ? times.bytes_per_row : kRowBytes + 4.0 * dimension);
       if (condition.uses_novelty()) {
         // k nearest neighbours of every individual among the archive and the population.
         const double archive = archive_growth(job) * g;
-        p.master_seconds += population * (archive + population) * dimension * 1e-9;
+        p.master_seconds +=
+            population * (archive + population) * dimension * MasterCosts{}.per_novelty_value;
         archive_values += archive_growth(job) * dimension;
       }
     }

@@ -1,23 +1,16 @@
 #include "jobs/evaluator_factory.hpp"
 
 #include <deque>
-#include <optional>
 
 #include "engine/world/simulate.hpp"
 
 #include "jobs/mpi_evaluator.hpp"
 #include "jobs/mpi_session.hpp"
+#include "jobs/mpi_trajectories.hpp"
 #include "jobs/stop_signal.hpp"
 
 namespace benthic {
 namespace {
-
-// The processes of this launch: the world of the MPI session main() opened, if it opened one.
-// Only main() initialises MPI, so an active MPI here is that session's.
-std::optional<MPI_Comm> launch_communicator() {
-  if (!mpi_is_active()) return std::nullopt;
-  return MPI_COMM_WORLD;
-}
 
 // The serial evaluator, but an evaluation interrupted by a stop signal (its budget's stop flag,
 // SimulationInterrupted) is dropped: next_result() returns nullopt and the task stays queued,
@@ -49,19 +42,25 @@ class InterruptibleSerialEvaluator final : public Evaluator {
 
 }  // namespace
 
-std::unique_ptr<Evaluator> make_evaluator(const JobParams& job,
-                                          std::function<bool()> stop_requested, std::ostream&) {
-  const std::optional<MPI_Comm> comm = launch_communicator();
-  if (comm && size_of(*comm) > 1)
-    return std::make_unique<MpiEvaluator>(*comm, job, std::move(stop_requested));
+std::unique_ptr<Evaluator> make_evaluator(const JobParams& job, std::optional<MPI_Comm> farm,
+                                          std::function<bool()> stop_requested) {
+  if (farm && size_of(*farm) > 1)
+    return std::make_unique<MpiEvaluator>(*farm, job, std::move(stop_requested));
   EvaluationBudget budget = job.guards;
   budget.stop = stop_flag();  // a stop signal ends the evaluation at its next step
   return std::make_unique<InterruptibleSerialEvaluator>(job.world, budget);
 }
 
-int process_count() {
-  const std::optional<MPI_Comm> comm = launch_communicator();
-  return comm ? size_of(*comm) : 1;
+std::unique_ptr<TrajectoryRecorder> make_trajectory_recorder(const JobParams& job,
+                                                             std::optional<MPI_Comm> farm) {
+  // A trajectory this process records stops at a stop signal, as its evaluations do.
+  if (farm && size_of(*farm) > 1)
+    return std::make_unique<MpiTrajectoryRecorder>(*farm, job, stop_flag());
+  return std::make_unique<LocalTrajectoryRecorder>(job, stop_flag());
+}
+
+int process_count(std::optional<MPI_Comm> farm) {
+  return farm ? size_of(*farm) : 1;
 }
 
 }  // namespace benthic

@@ -7,20 +7,24 @@
 //   DIR/trajectories/<run>/gen-NNNNN.h5 + .xmf   the best genome of every
 //                                        output.trajectory_every-th generation and of the last
 //   DIR/status.json                       progress: runs done, generations per run, state
+//   DIR/events.jsonl                      one line per generation, start, stop... (appended)
 //
 // ExperimentStore observes the ExperimentDriver: a scored generation is appended to its run file
-// (and replayed into a trajectory when due); an advanced run is checkpointed, then experiment.h5
-// and status.json are rewritten. Resuming (ExperimentStore::resume) repairs run files a kill
-// damaged from their mirrors (MirroredRunFile), continues from the newest valid checkpoints and
-// truncates each run file to its checkpoint's generation, so that a job killed at any instant
-// and resumed writes what an uninterrupted job would have written (timings, host names and
-// creation times aside). A run whose files are beyond repair starts over from generation 0,
-// which reproduces it, since a run is a pure function of its job. docs/hdf5-schema.md describes
-// every file.
+// (ChampionTrajectories, another observer, has its champion's trajectory recorded when due); an
+// advanced run is checkpointed, then experiment.h5 and status.json are rewritten. Resuming
+// (ExperimentStore::resume) repairs run files a kill damaged from their mirrors (MirroredRunFile),
+// continues from the newest valid checkpoints and truncates each run file to its checkpoint's
+// generation, so that a job killed at any instant and resumed writes what an uninterrupted job
+// would have written (timings, host names and creation times aside). A run whose files are beyond
+// repair starts over from generation 0, which reproduces it, since a run is a pure function of its
+// job. docs/hdf5-schema.md describes every file.
 #pragma once
+
+#include <mpi.h>
 
 #include <chrono>
 #include <filesystem>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -29,6 +33,7 @@
 #include "io/experiment_file.hpp"
 #include "io/h5/provenance.hpp"
 #include "io/job_params.hpp"
+#include "jobs/console_options.hpp"
 #include "jobs/experiment.hpp"
 
 namespace benthic {
@@ -39,6 +44,7 @@ struct ExperimentLayout {
 
   std::filesystem::path experiment_file() const { return directory / "experiment.h5"; }
   std::filesystem::path status_file() const { return directory / "status.json"; }
+  std::filesystem::path events_file() const { return directory / "events.jsonl"; }
   std::filesystem::path lock_file() const { return directory / ".benthic.lock"; }
   // runs/<name>.h5, as experiment.h5 lists it (relative to the directory).
   static std::string run_file_name(const RunSpec& run) { return "runs/" + run.name() + ".h5"; }
@@ -56,10 +62,6 @@ struct ExperimentLayout {
 
 // Where `benthic run` writes when no --out is given: results/<experiment.name>.
 std::filesystem::path default_output_directory(const JobParams& job);
-
-// The number of values of the descriptor a run of `condition` stores (the survival condition
-// stores Nm0, see Run::descriptor()).
-std::size_t stored_descriptor_dimension(const std::string& condition, const JobParams& job);
 
 // True when the best genome of `generation` is replayed into a trajectory.
 bool trajectory_due(int generation, const JobParams& job);
@@ -105,10 +107,11 @@ class ExperimentStore final : public ExperimentObserver {
   void generation_scored(const Run& run, const GenerationStats& stats) override;
   void run_advanced(const Run& run) override;
   // After the driver returned: the runs that are not finished are marked stopped.
-  void close(bool all_finished);
+  void close();
 
   const ExperimentLayout& layout() const { return layout_; }
   const ExperimentRecord& record() const { return record_; }
+  const std::string& program_version() const { return program_version_; }
   // Where the results are and how to inspect them, for the end of `benthic run`.
   std::string summary() const;
 
@@ -116,7 +119,6 @@ class ExperimentStore final : public ExperimentObserver {
   ExperimentStore(ExperimentLayout layout, DirectoryLock lock, JobParams job,
                   ExperimentRecord record, std::string program_version);
   void write_status(const std::string& state) const;
-  void record_trajectory_of_best(const Run& run) const;
 
   ExperimentLayout layout_;
   DirectoryLock lock_;
@@ -134,10 +136,16 @@ struct ResumedExperiment {
   bool all_finished = false;
 };
 
+// How a session began: a new experiment (`benthic run`) or a continued one (`benthic resume`).
+enum class SessionStart { started, resumed };
+
 // Evolves `runs` to the end of the job, or until a stop signal (SIGTERM, SIGUSR1, SIGINT),
-// storing everything in `store` and printing one progress line per generation on `out`. Returns
-// true when every run finished.
+// storing everything in `store`, following it in events.jsonl and status.json
+// (jobs/experiment_monitor.hpp) and printing progress on `out` as `console` asks; the
+// evaluations go to the MPI farm on `farm` (this process its rank 0) when it has workers, else
+// run in this process. Returns true when every run finished.
 bool evolve_and_store(std::vector<Run> runs, const JobParams& job, ExperimentStore& store,
-                      std::ostream& out, std::ostream& err);
+                      std::optional<MPI_Comm> farm, SessionStart start,
+                      const ConsoleOptions& console, std::ostream& out);
 
 }  // namespace benthic

@@ -66,6 +66,12 @@ add_test(NAME jobs_disk_full COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/jobs/disk_full_
                                      $<TARGET_FILE:benthic> ${PROJECT_SOURCE_DIR})
 set_tests_properties(jobs_disk_full PROPERTIES LABELS "jobs;unit" SKIP_RETURN_CODE 77 TIMEOUT 300)
 
+# Installed to a temporary prefix from a copy of the build tree's rules, the copy deleted, then
+# used from another directory (77 is a skip: no Python with h5py and matplotlib).
+add_test(NAME jobs_install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/jobs/install_test.sh
+                                   ${PROJECT_BINARY_DIR})
+set_tests_properties(jobs_install PROPERTIES LABELS "jobs;unit" SKIP_RETURN_CODE 77 TIMEOUT 300)
+
 # MPI tests (label `mpi`): the farm under mpirun. The farm's gtest executable runs with 3 ranks
 # (rank 0 tests, the others serve as workers); tests/jobs/mpi_ranks_test.sh runs `benthic`
 # itself with 1, 2 and 3 ranks. Open MPI needs to be told it may run as root and oversubscribe
@@ -76,11 +82,15 @@ set(benthic_mpi_environment
 add_test(NAME jobs_mpi_farm_3_ranks
          COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 ${MPIEXEC_PREFLAGS}
                  $<TARGET_FILE:jobs_mpi_farm_test> ${MPIEXEC_POSTFLAGS})
+# Two farms at once on the halves of 4 ranks (MPI_Comm_split), each storing what a serial run does.
+add_test(NAME jobs_mpi_split_farms
+         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 4 ${MPIEXEC_PREFLAGS}
+                 $<TARGET_FILE:jobs_mpi_split_farms_test> ${MPIEXEC_POSTFLAGS})
 foreach(mode ranks shutdown signals)
   add_test(NAME jobs_mpi_${mode}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/jobs/mpi_ranks_test.sh ${mode}
                    $<TARGET_FILE:benthic> ${MPIEXEC_EXECUTABLE})
 endforeach()
-set_tests_properties(jobs_mpi_farm_3_ranks jobs_mpi_ranks jobs_mpi_shutdown jobs_mpi_signals
+set_tests_properties(jobs_mpi_farm_3_ranks jobs_mpi_split_farms jobs_mpi_ranks jobs_mpi_shutdown jobs_mpi_signals
                      PROPERTIES LABELS "jobs;mpi" ENVIRONMENT "${benthic_mpi_environment}"
                                 RUN_SERIAL TRUE TIMEOUT 600)

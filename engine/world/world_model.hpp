@@ -22,7 +22,7 @@ struct WorldModel {
   // What every cell's noise is seeded from, besides the cell itself (SPEC 8).
   NoiseOrigin noise_origin() const {
     return {params.simulation.noise_keying, static_cast<std::uint64_t>(params.simulation.seed),
-            genome_hash, params.simulation.noise_seed};
+            genome_hash, params.simulation.noise_seed, params.simulation.noise_seed_scope};
   }
 };
 

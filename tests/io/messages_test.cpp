@@ -28,7 +28,7 @@ Genome sample_genome() {
 }
 
 EvaluationTask sample_task() {
-  return {41, GenomeId{(std::uint64_t{1} << 63) + 5}, sample_genome(), Descriptor::nm2};
+  return {41, GenomeId{(std::uint64_t{1} << 63) + 5}, sample_genome(), Descriptor::nm2, 2000};
 }
 
 // Bit patterns, so that NaN compares equal to itself and -0.0 differs from 0.0.
@@ -55,6 +55,23 @@ TEST(Messages, TaskRoundTripKeepsEveryFieldAndBit) {
   EXPECT_EQ(std::bit_cast<std::uint64_t>(back.genome.beta),
             std::bit_cast<std::uint64_t>(task.genome.beta));
   EXPECT_EQ(back.descriptor, Descriptor::nm2);
+  EXPECT_EQ(back.descriptor_dimension, 2000u);
+}
+
+TEST(Messages, TrajectoryRoundTripKeepsTheTaskAndTheAnswer) {
+  TrajectoryTask task;
+  task.path = "/results/x/trajectories/nm0-1/gen-00049.h5";
+  task.interval = 7;
+  task.info = {"{\"job\": 1}", "{\"genome\": 2}", "nm0-1", 49, GenomeId{12}, 41.5, "0.2.0"};
+  task.genome = sample_genome();
+  const TrajectoryTask back = decode_trajectory(encode_trajectory(task));
+  EXPECT_EQ(back.path, task.path);
+  EXPECT_EQ(back.interval, task.interval);
+  EXPECT_EQ(back.info, task.info);
+  EXPECT_EQ(back.genome, task.genome);
+  EXPECT_EQ(decode_trajectory_done(encode_trajectory_done("")), "");
+  EXPECT_EQ(decode_trajectory_done(encode_trajectory_done("rank 2: no space")), "rank 2: no space");
+  EXPECT_THROW(decode_trajectory(encode_trajectory_done("")), MessageError);
 }
 
 TEST(Messages, ResultRoundTripKeepsNonFiniteValuesAndTheFailureReason) {

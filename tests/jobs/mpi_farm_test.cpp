@@ -5,6 +5,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <map>
@@ -15,6 +18,7 @@
 #include "jobs/evaluator_factory.hpp"
 #include "jobs/experiment.hpp"
 #include "jobs/mpi_evaluator.hpp"
+#include "jobs/mpi_launch.hpp"
 #include "jobs/mpi_session.hpp"
 #include "jobs/mpi_worker.hpp"
 
@@ -41,7 +45,7 @@ JobParams small_job(int generations = 2) {
 std::vector<Run> runs_of(const JobParams& job) {
   std::vector<Run> runs;
   for (const RunSpec& spec : expand_runs(job.experiment))
-    runs.emplace_back(spec, job.evo, job.world.input_count());
+    runs.emplace_back(spec, job.evo, job.world);
   return runs;
 }
 
@@ -138,6 +142,29 @@ TEST(MpiWorker, AGenomeThatDoesNotFitTheWorldIsAFailedResultNotACrash) {
   EXPECT_EQ(outcome.evaluation.survival, 0.0);
 }
 
+TEST(MpiWorker, WritesAChampionsTrajectoryAndSaysSoOrWhyNot) {
+  const JobParams job = small_job();
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("benthic-worker-trajectory-" + std::to_string(getpid()));
+  TrajectoryTask task;
+  task.path = (dir / "gen-00001.h5").string();
+  task.interval = 50;
+  task.genome = first_tasks(job).front().genome;
+  task.info.run = "survival-1";
+  task.info.generation = 1;
+  WorkerJob without_job(2);
+  EXPECT_THAT(decode_trajectory_done(without_job.answer_trajectory(encode_trajectory(task))),
+              StartsWith("rank 2: no job received"));
+  WorkerJob worker(2);
+  ASSERT_EQ(worker.accept_job(encode_job(job)), "");
+  EXPECT_EQ(decode_trajectory_done(worker.answer_trajectory(encode_trajectory(task))), "");
+  const Trajectory written = read_trajectory(task.path);
+  EXPECT_EQ(written.info, task.info);
+  EXPECT_FALSE(written.frames.empty());
+  EXPECT_TRUE(std::filesystem::exists(xdmf_path(task.path)));
+  std::filesystem::remove_all(dir);
+}
+
 // --- the farm, under mpirun ------------------------------------------------------------------
 
 class MpiFarm : public ::testing::Test {
@@ -150,11 +177,10 @@ class MpiFarm : public ::testing::Test {
 };
 
 TEST_F(MpiFarm, TheFactoryChoosesTheFarmAndCountsEveryProcess) {
-  std::ostringstream log;
-  const auto evaluator = make_evaluator(
-      small_job(), [] { return false; }, log);
+  const auto evaluator = make_evaluator(small_job(), world(), [] { return false; });
   EXPECT_NE(dynamic_cast<MpiEvaluator*>(evaluator.get()), nullptr);
-  EXPECT_EQ(process_count(), size_of(world()));
+  EXPECT_EQ(process_count(world()), size_of(world()));
+  EXPECT_EQ(process_count(std::nullopt), 1);
 }
 
 TEST_F(MpiFarm, GivesTheSerialEvaluatorsResultsBitForBitWhateverTheTasksPerWorker) {
@@ -353,13 +379,13 @@ TEST_F(MpiFarm, AStopGivesUpWaitingAndTheWorkersServeTheNextJob) {
 // Our own main (it replaces gtest_main's): under mpirun the ranks other than 0 are the workers.
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
-  if (!benthic::launched_by_mpi_launcher()) return RUN_ALL_TESTS();
-  benthic::MpiSession mpi(argc, argv);
-  if (mpi.rank() != benthic::kMasterRank) {
-    benthic::run_worker(mpi.communicator(), std::cerr);
+  if (!benthic::testing::launched_by_mpi_launcher()) return RUN_ALL_TESTS();
+  const benthic::MpiSession mpi(argc, argv);
+  if (benthic::rank_in(MPI_COMM_WORLD) != benthic::kMasterRank) {
+    benthic::run_worker(MPI_COMM_WORLD, std::cerr);
     return 0;
   }
   const int status = RUN_ALL_TESTS();
-  benthic::shut_down_workers(mpi.communicator());
+  benthic::shut_down_workers(MPI_COMM_WORLD);
   return status;
 }

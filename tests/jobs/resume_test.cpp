@@ -8,9 +8,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <thread>
 
 #include "engine/core/random.hpp"
@@ -20,6 +22,7 @@
 #include "io/h5/file.hpp"
 #include "io/job_file.hpp"
 #include "io/store_testing.hpp"
+#include "io/trajectory_file.hpp"
 #include "jobs/experiment_store.hpp"
 
 namespace benthic {
@@ -126,6 +129,20 @@ bool timing_or_provenance(const std::string& path) {
   return false;
 }
 
+// status.json without what depends on the clock or on the session (an interrupted job's resume
+// counts only its own evaluations).
+nlohmann::json without_timings(nlohmann::json status) {
+  const auto strip = [](nlohmann::json& figures) {
+    for (const char* key :
+         {"evaluations", "evaluations_per_second", "elapsed_seconds", "seconds_left"})
+      figures.erase(key);
+  };
+  status.erase("updated");
+  strip(status["overall"]);
+  for (nlohmann::json& run : status["runs"]) strip(run);
+  return status;
+}
+
 // Every file of an experiment directory but the lock, relative to it.
 std::set<std::string> files_of(const fs::path& dir) {
   std::set<std::string> files;
@@ -157,10 +174,11 @@ std::string differences(const fs::path& a, const fs::path& b) {
       for (const auto& [path, digest] : db)
         if (!da.count(path)) report += f + ": " + path + " only in " + b.string() + "\n";
     } else if (f == "status.json") {
-      auto ja = nlohmann::json::parse(text_of(a / f)), jb = nlohmann::json::parse(text_of(b / f));
-      ja.erase("updated");
-      jb.erase("updated");
+      const auto ja = without_timings(nlohmann::json::parse(text_of(a / f)));
+      const auto jb = without_timings(nlohmann::json::parse(text_of(b / f)));
       if (ja != jb) report += f + " differs\n";
+    } else if (f == "events.jsonl") {
+      // Times, and a resumed job's own lines (stop, resume, generations done again).
     } else if (text_of(a / f) != text_of(b / f)) {
       report += f + " differs\n";
     }
@@ -296,6 +314,19 @@ TEST_F(Resume, AJobStoppedBySigtermSaysHowToResumeAndResumesToTheSame) {
   const Outcome resumed = resume();
   ASSERT_EQ(resumed.status, 0) << resumed.output;
   EXPECT_EQ(differences(reference_dir(), dir()), "");
+  // events.jsonl: the start, the stop with its signal, then the resume and the finish.
+  std::vector<nlohmann::json> events;
+  std::istringstream lines(text_of(dir() / "events.jsonl"));
+  for (std::string line; std::getline(lines, line);) events.push_back(nlohmann::json::parse(line));
+  ASSERT_GE(events.size(), 4u);
+  EXPECT_EQ(events.front()["event"], "start");
+  const auto stop = std::find_if(events.begin(), events.end(),
+                                 [](const nlohmann::json& e) { return e["event"] == "stop"; });
+  ASSERT_NE(stop, events.end());
+  EXPECT_EQ((*stop)["signal"], SIGTERM);
+  ASSERT_NE(stop + 1, events.end());
+  EXPECT_EQ((*(stop + 1))["event"], "resume");
+  EXPECT_EQ(events.back()["event"], "finish");
 }
 
 // One evaluation of seconds (dt = 1e-5: a seed living 41.7 time units takes 4.2 M steps, 5 s
@@ -462,6 +493,20 @@ TEST_F(Resume, ADamagedTrajectoryOrExperimentFileIsMadeAgainFromTheRunFiles) {
                     HasSubstr("made again from the run files"),
                     HasSubstr("trajectory " + trajectory.string() + " was damaged"),
                     HasSubstr("recorded again from " + (dir() / "runs" / "nm0-1.h5").string())));
+  EXPECT_EQ(differences(reference_dir(), dir()), "");
+}
+
+// Under the farm a worker writes a champion's trajectory while the master goes on: a kill can
+// leave a due trajectory missing behind a newer checkpoint. Resume records it again.
+TEST_F(Resume, ATrajectoryThatWasDueAndIsMissingIsRecordedAgain) {
+  fs::copy(reference_dir(), dir(), fs::copy_options::recursive);
+  const fs::path trajectory = dir() / "trajectories" / "nm0-1" / "gen-00002.h5";
+  ASSERT_TRUE(fs::remove(trajectory));
+  ASSERT_TRUE(fs::remove(xdmf_path(trajectory)));
+  const Outcome resumed = resume();
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  EXPECT_THAT(resumed.output, HasSubstr("trajectory " + trajectory.string() +
+                                        " was due and missing; recorded again from"));
   EXPECT_EQ(differences(reference_dir(), dir()), "");
 }
 
