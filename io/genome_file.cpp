@@ -8,7 +8,7 @@
 #include <optional>
 #include <sstream>
 
-#include "io/key_suggest.hpp"
+#include "io/job/key_suggest.hpp"
 
 namespace benthic {
 

@@ -6,7 +6,7 @@
 #include <boost/archive/binary_iarchive.hpp>
 #include <boost/archive/binary_oarchive.hpp>
 
-#include "io/job_file.hpp"
+#include "io/job/job_file.hpp"
 
 namespace benthic {
 namespace {

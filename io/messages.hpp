@@ -19,8 +19,8 @@
 
 #include "engine/core/param_info.hpp"
 #include "evo/evaluator.hpp"
-#include "io/job_params.hpp"
-#include "io/trajectory_file.hpp"
+#include "io/job/job_params.hpp"
+#include "io/store/trajectory_file.hpp"
 
 namespace benthic {
 

@@ -4,7 +4,7 @@ file(GLOB_RECURSE jobs_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 list(FILTER jobs_sources EXCLUDE REGEX ".*/main\\.cpp$")
 
 # The installed layout: <prefix>/bin/benthic and its scripts in <prefix>/share/benthic/scripts.
-# The binary finds them by this path relative to its own directory (jobs/shipped_scripts.cpp);
+# The binary finds them by this path relative to its own directory (jobs/cli/shipped_scripts.cpp);
 # the build tree keeps a copy at the same place relative to build/.../jobs/benthic.
 set(benthic_scripts_destination ${CMAKE_INSTALL_DATADIR}/benthic/scripts)
 file(RELATIVE_PATH benthic_scripts_from_binary ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
@@ -20,7 +20,7 @@ add_executable(benthic main.cpp)
 target_link_libraries(benthic PRIVATE jobs)
 
 # The build tree's copy of the scripts, refreshed whenever one changes.
-file(GLOB benthic_scripts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.py)
+file(GLOB benthic_scripts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/*.py)
 set(build_scripts_directory ${CMAKE_CURRENT_BINARY_DIR}/${benthic_scripts_from_binary})
 set(build_scripts)
 foreach(script ${benthic_scripts})

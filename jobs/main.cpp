@@ -8,12 +8,12 @@
 #include <iostream>
 
 #include "io/h5/error.hpp"
-#include "jobs/cli.hpp"
-#include "jobs/commands.hpp"
-#include "jobs/mpi_evaluator.hpp"
-#include "jobs/mpi_session.hpp"
-#include "jobs/mpi_worker.hpp"
-#include "jobs/stop_signal.hpp"
+#include "jobs/cli/cli.hpp"
+#include "jobs/cli/commands.hpp"
+#include "jobs/farm/mpi_evaluator.hpp"
+#include "jobs/farm/mpi_session.hpp"
+#include "jobs/farm/mpi_worker.hpp"
+#include "jobs/cli/stop_signal.hpp"
 
 namespace {
 

@@ -7,7 +7,7 @@
 #include <cstring>
 #include <fstream>
 
-#include "io/store_error.hpp"
+#include "io/h5/store_error.hpp"
 
 namespace benthic::h5 {
 namespace {

@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-#include "io/store_error.hpp"
+#include "io/h5/store_error.hpp"
 
 namespace benthic::h5 {
 

@@ -11,7 +11,7 @@
 #include <cstring>
 #include <string>
 
-#include "io/store_error.hpp"
+#include "io/h5/store_error.hpp"
 
 namespace benthic::h5 {
 

@@ -10,7 +10,7 @@
 #include "engine/world/simulate.hpp"
 #include "evo/breeding.hpp"
 #include "io/genome_file.hpp"
-#include "io/job_params.hpp"
+#include "io/job/job_params.hpp"
 
 namespace benthic {
 namespace {

@@ -3,7 +3,7 @@
 // archive grows by about 100 a generation). k = 15 is the job default; k = 10^9 can never fill its
 // nearest set, so no distance stops early: the cost of computing every distance in full, with the
 // same code. Counter `ns_per_value`: time per individual x candidate x descriptor value, the unit
-// of the farm model's novelty cost (jobs/farm_model.cpp).
+// of the farm model's novelty cost (jobs/plan/farm_model.cpp).
 //
 // Real descriptors: BENTHIC_NOVELTY_SAMPLE=FILE:P adds BM_NoveltyScoresOfSample, FILE holding
 // rows of 2,000 float64 (an Nm2 run's archive, then its last population), the last P rows scored

@@ -22,7 +22,7 @@
 #include "engine/world/simulate.hpp"
 #include "evo/generation_stats.hpp"
 #include "io/genome_file.hpp"
-#include "jobs/statistics.hpp"
+#include "jobs/analysis/statistics.hpp"
 
 namespace benthic {
 namespace {

@@ -10,14 +10,14 @@
 #include <filesystem>
 #include <string>
 
-#include "io/checkpoint.hpp"
-#include "io/experiment_file.hpp"
+#include "io/store/checkpoint.hpp"
+#include "io/store/experiment_file.hpp"
 #include "io/genome_file.hpp"
-#include "io/job_errors.hpp"
-#include "io/job_file.hpp"
-#include "io/run_file.hpp"
-#include "io/store_error.hpp"
-#include "io/trajectory_file.hpp"
+#include "io/job/job_errors.hpp"
+#include "io/job/job_file.hpp"
+#include "io/store/run_file.hpp"
+#include "io/h5/store_error.hpp"
+#include "io/store/trajectory_file.hpp"
 #include "tests/fuzz/fuzz_target.hpp"
 
 namespace {

@@ -3,8 +3,8 @@
 #include <string>
 #include <string_view>
 
-#include "io/job_errors.hpp"
-#include "io/job_file.hpp"
+#include "io/job/job_errors.hpp"
+#include "io/job/job_file.hpp"
 #include "tests/fuzz/fuzz_target.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,6 +1,6 @@
 // Checkpoints: a run's state round trips exactly (checkpoint -> state -> checkpoint), only the
 // newest are kept, and a damaged newest checkpoint is reported and the previous one used.
-#include "io/checkpoint.hpp"
+#include "io/store/checkpoint.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -7,7 +7,7 @@
 #include <chrono>
 
 #include "io/store_testing.hpp"
-#include "io/trajectory_file.hpp"
+#include "io/store/trajectory_file.hpp"
 
 namespace benthic {
 namespace {

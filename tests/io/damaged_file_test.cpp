@@ -10,7 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "io/experiment_file.hpp"
+#include "io/store/experiment_file.hpp"
 #include "io/h5/isolation.hpp"
 #include "io/store_testing.hpp"
 

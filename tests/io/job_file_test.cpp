@@ -1,4 +1,4 @@
-#include "io/job_file.hpp"
+#include "io/job/job_file.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -7,10 +7,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "io/job_param_walk.hpp"
-#include "io/job_reference.hpp"
-#include "io/key_suggest.hpp"
-#include "io/toml_guard.hpp"
+#include "io/job/job_param_walk.hpp"
+#include "io/job/job_reference.hpp"
+#include "io/job/key_suggest.hpp"
+#include "io/job/toml_guard.hpp"
 
 namespace benthic {
 namespace {

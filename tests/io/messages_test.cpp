@@ -10,7 +10,7 @@
 
 #include <boost/archive/binary_oarchive.hpp>
 
-#include "io/job_file.hpp"
+#include "io/job/job_file.hpp"
 
 namespace benthic {
 namespace {

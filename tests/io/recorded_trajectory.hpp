@@ -1,11 +1,11 @@
 // The tests of io/ and paraview/ link no jobs/: they record a trajectory with the writer and
-// the engine themselves, as jobs/trajectory_recording.cpp does.
+// the engine themselves, as jobs/store/trajectory_recording.cpp does.
 #pragma once
 
 #include <filesystem>
 
 #include "engine/world/simulate.hpp"
-#include "io/trajectory_file.hpp"
+#include "io/store/trajectory_file.hpp"
 
 namespace benthic::test {
 

@@ -1,16 +1,16 @@
 // Run files: generations appended and read back exactly (genomes included), truncation that
 // leaves a file as if the removed generations had never been written, and damage reported.
-#include "io/run_file.hpp"
+#include "io/store/run_file.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <fstream>
 
-#include "io/h5/archive_table.hpp"
+#include "io/store/archive_table.hpp"
 #include "io/h5/attribute.hpp"
 #include "io/h5/checksum.hpp"
-#include "io/h5/population_table.hpp"
+#include "io/store/population_table.hpp"
 #include "io/store_testing.hpp"
 
 namespace benthic {

@@ -15,7 +15,7 @@
 #include "evo/individual.hpp"
 #include "evo/initial_genome.hpp"
 #include "evo/novelty.hpp"
-#include "io/store_error.hpp"
+#include "io/h5/store_error.hpp"
 
 namespace benthic::test {
 

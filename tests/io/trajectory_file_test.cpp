@@ -1,6 +1,6 @@
 // Trajectories: frames stored as recorded, a replay from the stored genome and job gives the same
 // frames, and the XDMF file references datasets that exist with the shapes it declares.
-#include "io/trajectory_file.hpp"
+#include "io/store/trajectory_file.hpp"
 #include "io/recorded_trajectory.hpp"
 
 #include <gmock/gmock.h>
@@ -13,7 +13,7 @@
 #include "engine/genomes.hpp"
 #include "io/genome_file.hpp"
 #include "io/h5/file.hpp"
-#include "io/job_file.hpp"
+#include "io/job/job_file.hpp"
 #include "io/store_testing.hpp"
 
 namespace benthic {

@@ -1,4 +1,4 @@
-#include "jobs/commands.hpp"
+#include "jobs/cli/commands.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -11,8 +11,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "io/job_file.hpp"
-#include "io/job_reference.hpp"
+#include "io/job/job_file.hpp"
+#include "io/job/job_reference.hpp"
 
 namespace benthic {
 namespace {

@@ -2,13 +2,13 @@
 // condition, labels, --group-by, refusal of runs that differ in keys not grouped by, pairing by
 // seed only where both groups hold the same seeds, no test without degrees of freedom, the
 // low-power warning, the CSV tables, the tests against scipy, and the figures.
-#include "jobs/compare.hpp"
+#include "jobs/analysis/compare.hpp"
 #include "jobs/shared_experiment.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include "engine/core/model_revision.hpp"
-#include "io/run_file.hpp"
+#include "io/store/run_file.hpp"
 
 #include <gtest/gtest.h>
 

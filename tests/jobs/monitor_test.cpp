@@ -15,10 +15,10 @@
 #include <sstream>
 #include <string>
 
-#include "io/job_params.hpp"
-#include "jobs/progress_table.hpp"
-#include "jobs/progress_tracker.hpp"
-#include "jobs/time_left.hpp"
+#include "io/job/job_params.hpp"
+#include "jobs/monitor/progress_table.hpp"
+#include "jobs/monitor/progress_tracker.hpp"
+#include "jobs/monitor/time_left.hpp"
 #include "tests/jobs/shared_experiment.hpp"
 
 namespace benthic {

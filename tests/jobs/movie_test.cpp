@@ -75,7 +75,7 @@ TEST(Movie, ReplayMakesAGifAndAnMp4OfTheDevelopment) {
   EXPECT_NE(out.find("movie      " + gif.string()), std::string::npos) << out;
   if (ffmpeg) {
     const std::string made =
-        capture("/usr/bin/python3 " BENTHIC_SOURCE_DIR "/jobs/organism_movie.py " +
+        capture("/usr/bin/python3 " BENTHIC_SOURCE_DIR "/jobs/scripts/organism_movie.py " +
                     trajectory.string() + " --out " + mp4.string() + " 2>&1",
                 status);
     ASSERT_EQ(status, 0) << made;

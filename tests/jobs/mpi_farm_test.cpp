@@ -13,14 +13,14 @@
 #include <map>
 #include <sstream>
 
-#include "io/job_file.hpp"
+#include "io/job/job_file.hpp"
 #include "io/messages.hpp"
-#include "jobs/evaluator_factory.hpp"
-#include "jobs/experiment.hpp"
-#include "jobs/mpi_evaluator.hpp"
+#include "jobs/farm/evaluator_factory.hpp"
+#include "jobs/store/experiment.hpp"
+#include "jobs/farm/mpi_evaluator.hpp"
 #include "jobs/mpi_launch.hpp"
-#include "jobs/mpi_session.hpp"
-#include "jobs/mpi_worker.hpp"
+#include "jobs/farm/mpi_session.hpp"
+#include "jobs/farm/mpi_worker.hpp"
 
 namespace benthic {
 namespace {

@@ -15,15 +15,16 @@
 #include <thread>
 #include <vector>
 
-#include "io/job_file.hpp"
-#include "jobs/console_options.hpp"
-#include "jobs/evaluator_factory.hpp"
-#include "jobs/experiment.hpp"
-#include "jobs/experiment_store.hpp"
-#include "jobs/mpi_evaluator.hpp"
+#include "io/job/job_file.hpp"
+#include "jobs/cli/console_options.hpp"
+#include "jobs/farm/evaluator_factory.hpp"
+#include "jobs/farm/mpi_evaluator.hpp"
+#include "jobs/farm/mpi_session.hpp"
+#include "jobs/farm/mpi_worker.hpp"
 #include "jobs/mpi_launch.hpp"
-#include "jobs/mpi_session.hpp"
-#include "jobs/mpi_worker.hpp"
+#include "jobs/store/evolve_and_store.hpp"
+#include "jobs/store/experiment.hpp"
+#include "jobs/store/experiment_store.hpp"
 
 namespace benthic {
 namespace {

@@ -12,11 +12,11 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "io/job_file.hpp"
-#include "io/run_file.hpp"
+#include "io/job/job_file.hpp"
+#include "io/store/run_file.hpp"
 #include "io/store_testing.hpp"
-#include "jobs/cost_model.hpp"
-#include "jobs/farm_model.hpp"
+#include "jobs/plan/cost_model.hpp"
+#include "jobs/plan/farm_model.hpp"
 
 namespace benthic {
 namespace {

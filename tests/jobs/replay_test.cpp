@@ -20,9 +20,9 @@
 #include <vector>
 
 #include "io/h5/file.hpp"
-#include "io/run_file.hpp"
+#include "io/store/run_file.hpp"
 #include "io/store_testing.hpp"
-#include "io/trajectory_file.hpp"
+#include "io/store/trajectory_file.hpp"
 
 namespace benthic {
 namespace {
@@ -292,9 +292,9 @@ TEST(Replay, PngDrawsOnePicturePerTime) {
 
   // The script on its own: its help, and the default times (the last frame with cells among
   // them: a dead organism's last frame is empty).
-  EXPECT_EQ(run("/usr/bin/python3 " BENTHIC_SOURCE_DIR "/jobs/draw_organism.py --help").status, 0);
+  EXPECT_EQ(run("/usr/bin/python3 " BENTHIC_SOURCE_DIR "/jobs/scripts/draw_organism.py --help").status, 0);
   const Outcome o =
-      run("/usr/bin/python3 " BENTHIC_SOURCE_DIR "/jobs/draw_organism.py " + out.string() +
+      run("/usr/bin/python3 " BENTHIC_SOURCE_DIR "/jobs/scripts/draw_organism.py " + out.string() +
           " --out " + (pictures / "default").string() + " --colour light");
   EXPECT_EQ(o.status, 0) << o.out;
   const Trajectory t = read_trajectory(out);

@@ -16,14 +16,14 @@
 #include <thread>
 
 #include "engine/core/random.hpp"
-#include "io/checkpoint.hpp"
-#include "io/experiment_file.hpp"
+#include "io/store/checkpoint.hpp"
+#include "io/store/experiment_file.hpp"
 #include "io/h5/checksum.hpp"
 #include "io/h5/file.hpp"
-#include "io/job_file.hpp"
+#include "io/job/job_file.hpp"
 #include "io/store_testing.hpp"
-#include "io/trajectory_file.hpp"
-#include "jobs/experiment_store.hpp"
+#include "io/store/trajectory_file.hpp"
+#include "jobs/store/experiment_store.hpp"
 
 namespace benthic {
 namespace {

@@ -1,7 +1,7 @@
 // Where benthic finds its Python scripts (beside its own executable, never the source tree) and
 // which interpreter runs them: BENTHIC_PYTHON, else the first python3 on PATH that has h5py and
 // matplotlib, else /usr/bin/python3.
-#include "jobs/shipped_scripts.hpp"
+#include "jobs/cli/shipped_scripts.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -16,8 +16,8 @@
 
 #include "engine/world/simulate.hpp"
 #include "io/genome_file.hpp"
-#include "io/job_file.hpp"
-#include "io/trajectory_file.hpp"
+#include "io/job/job_file.hpp"
+#include "io/store/trajectory_file.hpp"
 
 namespace benthic {
 namespace {

@@ -1,6 +1,6 @@
 // The compare statistics equal scipy's on fixed data: the test computes both, scipy through
 // Debian's /usr/bin/python3.
-#include "jobs/statistics.hpp"
+#include "jobs/analysis/statistics.hpp"
 
 #include <gtest/gtest.h>
 

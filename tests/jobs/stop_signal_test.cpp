@@ -1,7 +1,7 @@
 // The stop signals: the first one only asks to stop (a flag that the evaluation loop polls); a
 // second one ends the process at once where the process asked for it (a Ctrl-C that the user
 // means), and is only noted in an MPI worker, which the master stops.
-#include "jobs/stop_signal.hpp"
+#include "jobs/cli/stop_signal.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

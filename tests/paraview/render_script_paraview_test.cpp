@@ -1,4 +1,4 @@
-// The pvbatch script shipped for users (jobs/paraview_render.py) renders a trajectory that
+// The pvbatch script shipped for users (jobs/scripts/paraview_render.py) renders a trajectory that
 // `benthic simulate --record` wrote (a growing organism): one PNG per chosen frame, of the requested size, not of one
 // colour. Skipped when ParaView (pvbatch) or Xvfb is not installed.
 #include <gtest/gtest.h>
@@ -31,7 +31,7 @@ TEST(ParaviewRenderScript, PvbatchDrawsTheChosenFrames) {
   std::ostringstream command;
   command << "HDF5_USE_FILE_LOCKING=FALSE " << BENTHIC_SOURCE_DIR
           << "/tests/paraview/with_xvfb.sh pvbatch " << BENTHIC_SOURCE_DIR
-          << "/jobs/paraview_render.py '" << (dir / "organism.xmf").string() << "' --out '"
+          << "/jobs/scripts/paraview_render.py '" << (dir / "organism.xmf").string() << "' --out '"
           << out.string() << "' --frames 2 --resolution 640x360 > '"
           << (dir / "render.log").string() << "' 2>&1";
   ASSERT_EQ(std::system(command.str().c_str()), 0) << text_of(dir / "render.log");

@@ -10,10 +10,10 @@
 
 #include "engine/genomes.hpp"
 #include "io/genome_file.hpp"
-#include "io/job_file.hpp"
+#include "io/job/job_file.hpp"
 #include "io/recorded_trajectory.hpp"
 #include "io/store_testing.hpp"
-#include "io/trajectory_file.hpp"
+#include "io/store/trajectory_file.hpp"
 
 namespace benthic {
 namespace {

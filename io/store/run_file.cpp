@@ -1,0 +1,381 @@
+#include "io/store/run_file.hpp"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "io/store/descriptor_names.hpp"
+#include "io/store/archive_table.hpp"
+#include "io/h5/atomic_file.hpp"
+#include "io/h5/attribute.hpp"
+#include "io/h5/checksum.hpp"
+#include "io/h5/isolation.hpp"
+#include "io/store/population_table.hpp"
+#include "io/store/run_identity.hpp"
+
+namespace benthic {
+namespace {
+
+using h5::read_attribute;
+using h5::write_attribute;
+
+// The statistics table's columns, each with the field of a row it stores. "generation" is
+// written last, so that its length counts the complete rows.
+template <class T>
+struct StatisticsColumn {
+  const char* name;
+  T& (*field)(StatisticsRow&);
+};
+static_assert(std::is_same_v<std::size_t, std::uint64_t>, "counts are stored as uint64");
+const StatisticsColumn<double> kValueColumns[] = {
+    {"best", [](StatisticsRow& r) -> double& { return r.stats.best; }},
+    {"q1", [](StatisticsRow& r) -> double& { return r.stats.q1; }},
+    {"median", [](StatisticsRow& r) -> double& { return r.stats.median; }},
+    {"q3", [](StatisticsRow& r) -> double& { return r.stats.q3; }},
+    {"mean", [](StatisticsRow& r) -> double& { return r.stats.mean; }},
+    {"evaluation_seconds", [](StatisticsRow& r) -> double& { return r.stats.evaluation_seconds; }},
+    {"wall_seconds", [](StatisticsRow& r) -> double& { return r.wall_seconds; }},
+};
+const StatisticsColumn<std::uint64_t> kCountColumns[] = {
+    {"archive_size", [](StatisticsRow& r) -> std::uint64_t& { return r.stats.archive_size; }},
+    {"archive_added", [](StatisticsRow& r) -> std::uint64_t& { return r.stats.archive_added; }},
+    {"evaluated", [](StatisticsRow& r) -> std::uint64_t& { return r.stats.evaluated; }},
+    {"reused", [](StatisticsRow& r) -> std::uint64_t& { return r.stats.reused; }},
+    {"failed", [](StatisticsRow& r) -> std::uint64_t& { return r.stats.failed; }},
+    {"first_row", [](StatisticsRow& r) -> std::uint64_t& { return r.first_row; }},
+    {"rows", [](StatisticsRow& r) -> std::uint64_t& { return r.rows; }},
+};
+
+void create_statistics(const h5::Group& parent) {
+  const h5::Group group = parent.create_group("statistics");
+  for (const auto& column : kValueColumns) group.create_column<double>(column.name);
+  for (const auto& column : kCountColumns) group.create_column<std::uint64_t>(column.name);
+  group.create_column<std::int32_t>("generation");
+}
+
+void append_statistics(const h5::Group& group, StatisticsRow row) {
+  for (const auto& column : kValueColumns)
+    group.open_dataset(column.name).append(std::span<const double>(&column.field(row), 1));
+  for (const auto& column : kCountColumns)
+    group.open_dataset(column.name).append(std::span<const std::uint64_t>(&column.field(row), 1));
+  const std::int32_t generation = row.stats.generation;
+  group.open_dataset("generation").append(std::span<const std::int32_t>(&generation, 1));
+}
+
+std::vector<StatisticsRow> read_statistics(const h5::Group& group, std::size_t count) {
+  std::vector<StatisticsRow> rows(count);
+  const auto generation = group.open_dataset("generation").read_rows<std::int32_t>(0, count);
+  for (std::size_t i = 0; i < count; ++i) {
+    rows[i].stats.generation = generation[i];
+    if (generation[i] != static_cast<int>(i))
+      group.reject("damaged: row " + std::to_string(i) + " is of generation " +
+                   std::to_string(generation[i]));
+  }
+  for (const auto& column : kValueColumns) {
+    const auto values = group.open_dataset(column.name).read_rows<double>(0, count);
+    for (std::size_t i = 0; i < count; ++i) column.field(rows[i]) = values[i];
+  }
+  for (const auto& column : kCountColumns) {
+    const auto values = group.open_dataset(column.name).read_rows<std::uint64_t>(0, count);
+    for (std::size_t i = 0; i < count; ++i) column.field(rows[i]) = values[i];
+  }
+  return rows;
+}
+
+}  // namespace
+
+RunFile RunFile::create(const std::filesystem::path& path, const RunFileHeader& header) {
+  h5::File file = h5::File::create(path);
+  write_attribute(file, "schema", kRunSchema);
+  write_attribute(file, "schema_version", std::int32_t{kRunSchemaVersion});
+  write_attribute(file, "experiment", header.experiment);
+  write_run_identity(file, {header.spec, header.descriptor_dimension});
+  write_attribute(file, "generations_done", std::int32_t{0});
+  h5::write_provenance(file, header.provenance);
+  file.write_scalar<std::string>("job", header.job_json);
+  h5::PopulationTable::create(file, header.descriptor_dimension);
+  h5::ArchiveTable::create(file, header.descriptor_dimension);
+  // The descriptor's column names (io/store/descriptor_names.hpp), for readers and `benthic export`;
+  // left out above kMaxNamedColumns (an attribute's 64 KiB limit; Nm2 of 20x20 images is 2000).
+  constexpr std::size_t kMaxNamedColumns = 2048;
+  if (header.descriptor_dimension <= kMaxNamedColumns) {
+    const std::vector<std::string> names =
+        descriptor_names(header.spec.condition, header.descriptor_dimension);
+    for (const char* dataset : {"individuals/descriptor", "archive/descriptor"})
+      write_attribute(file.open_dataset(dataset), "names", names);
+  }
+  create_statistics(file);
+  file.flush();
+  return RunFile(std::move(file));
+}
+
+namespace {
+
+std::string describe_run(const RunSpec& spec) {
+  return spec.name() + " (run " + std::to_string(spec.index) + ", condition " + spec.condition +
+         ", seed " + std::to_string(spec.seed) + ")";
+}
+
+// The job as JSON without evolution.generations; null when it is not JSON.
+nlohmann::json job_but_generations(const std::string& job_json) {
+  nlohmann::json job = nlohmann::json::parse(job_json, nullptr, false);
+  if (job.is_discarded()) return nullptr;
+  if (job.is_object() && job.contains("evolution") && job["evolution"].is_object())
+    job["evolution"].erase("generations");
+  return job;
+}
+
+}  // namespace
+
+std::string run_identity_mismatch(const RunFileHeader& header, const RunSpec& expected,
+                                  const std::string& experiment, const std::string& job_json) {
+  const RunSpec& found = header.spec;
+  if (found.index != expected.index || found.condition != expected.condition ||
+      found.seed != expected.seed || header.experiment != experiment)
+    return "belongs to run " + describe_run(found) + " of experiment '" + header.experiment +
+           "', not to " + describe_run(expected) + " of experiment '" + experiment +
+           "' as experiment.h5 lists it";
+  const nlohmann::json stored = job_but_generations(header.job_json);
+  if (stored.is_null() || stored != job_but_generations(job_json))
+    return "was made with another job than experiment.h5's (beyond evolution.generations)";
+  return "";
+}
+
+RunFile RunFile::open(const std::filesystem::path& path, h5::Access access) {
+  // A file given to a reader is read whole in a child process first (io/h5/isolation.hpp): the
+  // header, the archive and every object's content.
+  if (access == h5::Access::read_only)
+    h5::survive_reading(path, [&] {
+      const RunFile run = open_here(path, access);
+      run.header();
+      run.archive();
+      h5::content_checksum(run.file_);
+    });
+  return open_here(path, access);
+}
+
+RunFile RunFile::open_here(const std::filesystem::path& path, h5::Access access) {
+  RunFile run(h5::open_schema(path, kRunSchema, kRunSchemaVersion, access));
+  // A run file whose attribute claims more generations than its tables hold is damaged.
+  const int done = run.generations_done();
+  if (done < 0) throw StoreError(path, "", "damaged: generations_done is negative");
+  const std::vector<StatisticsRow> rows = run.statistics(static_cast<std::size_t>(done));
+  // Every table holds the rows its statistics count: a missing dataset is found here, by every
+  // reader, before anything is changed (only replay used to notice).
+  const StatisticsRow* last = rows.empty() ? nullptr : &rows.back();
+  h5::PopulationTable::open(run.file_).check_columns(last ? last->first_row + last->rows : 0);
+  h5::ArchiveTable::open(run.file_).check_columns(last ? last->stats.archive_size : 0);
+  return run;
+}
+
+RunFileHeader RunFile::header() const {
+  RunFileHeader header;
+  const RunIdentity identity = read_run_identity(file_);
+  header.spec = identity.spec;
+  header.descriptor_dimension = identity.descriptor_dimension;
+  header.experiment = read_attribute<std::string>(file_, "experiment");
+  header.job_json = file_.read_scalar<std::string>("job");
+  header.provenance = h5::read_provenance(file_);
+  return header;
+}
+
+int RunFile::generations_done() const {
+  return read_attribute<std::int32_t>(file_, "generations_done");
+}
+
+void RunFile::append_generation(std::span<const Individual> population,
+                                const GenerationStats& stats, double wall_seconds,
+                                const NoveltyArchive& archive) {
+  const int done = generations_done();
+  if (stats.generation != done)
+    file_.reject("cannot append generation " + std::to_string(stats.generation) + " after " +
+                 std::to_string(done) + " generations");
+  // Leftovers of an interrupted append go first, so that the new rows land where they belong.
+  truncate(done);
+  h5::PopulationTable population_table = h5::PopulationTable::open(file_);
+  const std::uint64_t first_row = population_table.rows();
+  population_table.append(stats.generation, population);
+  h5::ArchiveTable::open(file_).append_new(archive);
+  append_statistics(
+      file_.open_group("statistics"),
+      {stats, wall_seconds, first_row, static_cast<std::uint64_t>(population.size())});
+  file_.flush();
+  write_attribute(file_, "generations_done", std::int32_t{done + 1});
+  file_.flush();
+}
+
+std::vector<StatisticsRow> RunFile::statistics(std::size_t count) const {
+  return read_statistics(file_.open_group("statistics"), count);
+}
+
+std::vector<StatisticsRow> RunFile::statistics() const {
+  return statistics(static_cast<std::size_t>(generations_done()));
+}
+
+std::vector<Individual> RunFile::generation(int generation) const {
+  const int done = generations_done();
+  if (generation < 0 || generation >= done)
+    file_.reject("has no generation " + std::to_string(generation) + " (" + std::to_string(done) +
+                 " done)");
+  const StatisticsRow row = statistics(static_cast<std::size_t>(generation) + 1).back();
+  const h5::PopulationTable table = h5::PopulationTable::open(file_);
+  std::vector<Individual> population = table.read(row.first_row, row.rows);
+  for (std::int32_t g : table.generations(row.first_row, row.rows))
+    if (g != generation)
+      file_.reject("damaged: the rows of generation " + std::to_string(generation) +
+                   " hold generation " + std::to_string(g));
+  return population;
+}
+
+NoveltyArchive RunFile::archive() const {
+  const std::vector<StatisticsRow> rows = statistics();
+  return h5::ArchiveTable::open(file_).read(rows.empty() ? 0 : rows.back().stats.archive_size);
+}
+
+void RunFile::replace_job(const std::string& job_json) {
+  file_.open_dataset("job").write_scalar(job_json);
+  file_.flush();
+}
+
+void RunFile::truncate(int generations) {
+  const int done = generations_done();
+  if (generations < 0 || generations > done)
+    file_.reject("cannot keep " + std::to_string(generations) + " generations of " +
+                 std::to_string(done));
+  const std::vector<StatisticsRow> rows = statistics(static_cast<std::size_t>(generations));
+  const std::size_t individuals = rows.empty() ? 0 : rows.back().first_row + rows.back().rows;
+  const std::size_t archive = rows.empty() ? 0 : rows.back().stats.archive_size;
+  h5::PopulationTable::open(file_).truncate(individuals);
+  h5::ArchiveTable::open(file_).truncate(archive);
+  const h5::Group statistics_group = file_.open_group("statistics");
+  for (const std::string& name : statistics_group.members())
+    statistics_group.open_dataset(name).resize_rows(static_cast<std::size_t>(generations));
+  write_attribute(file_, "generations_done", std::int32_t{generations});
+  file_.flush();
+}
+
+namespace {
+
+std::filesystem::path marker_of(const std::filesystem::path& copy) {
+  std::filesystem::path marker = copy;
+  marker += ".writing";
+  return marker;
+}
+
+// Reads every dataset and attribute of `copy`: the check that a copy is whole (every chunk's
+// checksum, every object header's).
+void verify(const std::filesystem::path& copy) {
+  const RunFile file = RunFile::open(copy, h5::Access::read_only);
+  h5::content_checksum(h5::File::open(copy, h5::Access::read_only));
+}
+
+bool usable(const std::filesystem::path& copy, std::string& problem) {
+  if (std::filesystem::exists(marker_of(copy))) {
+    problem = copy.string() + " was being written when the job was killed";
+    return false;
+  }
+  try {
+    verify(copy);
+    return true;
+  } catch (const StoreError& e) {
+    problem = e.what();
+    return false;
+  }
+}
+
+// Replaces `to` by a copy of `from`, atomically.
+void copy_over(const std::filesystem::path& from, const std::filesystem::path& to) {
+  const std::filesystem::path temporary = h5::temporary_path(to);
+  std::filesystem::copy_file(from, temporary, std::filesystem::copy_options::overwrite_existing);
+  h5::commit_file(temporary, to, h5::Durability::process);
+  std::filesystem::remove(marker_of(to));
+}
+
+}  // namespace
+
+std::filesystem::path MirroredRunFile::mirror() const {
+  std::filesystem::path mirror = path_;
+  mirror += ".mirror";
+  return mirror;
+}
+
+std::filesystem::path MirroredRunFile::readable_copy() const {
+  const bool run_file_changing = std::filesystem::exists(marker_of(path_));
+  const bool mirror_whole =
+      std::filesystem::exists(mirror()) && !std::filesystem::exists(marker_of(mirror()));
+  return run_file_changing && mirror_whole ? mirror() : path_;
+}
+
+void MirroredRunFile::create(const RunFileHeader& header) const {
+  std::filesystem::remove(marker_of(path_));
+  std::filesystem::remove(marker_of(mirror()));
+  RunFile::create(path_, header).close();
+  copy_over(path_, mirror());
+}
+
+std::string MirroredRunFile::recover() const {
+  std::string primary_problem, mirror_problem;
+  const bool primary_ok = usable(path_, primary_problem);
+  const bool mirror_exists = std::filesystem::exists(mirror());
+  const bool mirror_ok = mirror_exists && usable(mirror(), mirror_problem);
+  if (primary_ok && mirror_ok) return "";
+  if (primary_ok) {
+    copy_over(path_, mirror());
+    return mirror_exists ? "mirror restored from " + path_.string() + " (" + mirror_problem + ")"
+                         : "";
+  }
+  if (mirror_ok) {
+    copy_over(mirror(), path_);
+    return path_.string() + " restored from its mirror (" + primary_problem + ")";
+  }
+  throw StoreError(path_, "",
+                   "neither the run file nor its mirror is usable: " + primary_problem +
+                       (mirror_exists ? "; " + mirror_problem : "; no mirror"));
+}
+
+void MirroredRunFile::change_both(const std::function<void(RunFile&)>& change) const {
+  if (!std::filesystem::exists(mirror())) copy_over(path_, mirror());
+  for (const std::filesystem::path& copy : {path_, mirror()}) {
+    const std::filesystem::path marker = marker_of(copy);
+    std::ofstream(marker).close();
+    RunFile file = RunFile::open(copy, h5::Access::read_write);
+    change(file);
+    file.close();
+    std::filesystem::remove(marker);
+  }
+}
+
+void MirroredRunFile::append_generation(std::span<const Individual> population,
+                                        const GenerationStats& stats, double wall_seconds,
+                                        const NoveltyArchive& archive) const {
+  change_both(
+      [&](RunFile& file) { file.append_generation(population, stats, wall_seconds, archive); });
+}
+
+void MirroredRunFile::truncate(int generations) const {
+  // An unmarked copy holds exactly its generations_done (rows are counted only once written), so
+  // copies already at `generations` need nothing.
+  auto at = [&](const std::filesystem::path& copy) {
+    return RunFile::open(copy, h5::Access::read_only).generations_done() == generations;
+  };
+  if (at(path_) && (!std::filesystem::exists(mirror()) || at(mirror()))) return;
+  change_both([&](RunFile& file) { file.truncate(generations); });
+}
+
+void MirroredRunFile::replace_job(const std::string& job_json) const {
+  if (RunFile::open(path_, h5::Access::read_only).header().job_json == job_json) return;
+  change_both([&](RunFile& file) { file.replace_job(job_json); });
+}
+
+int MirroredRunFile::generations_done() const {
+  // A kill between the two appends of a generation leaves the mirror one generation behind.
+  int done = RunFile::open(path_, h5::Access::read_only).generations_done();
+  if (std::filesystem::exists(mirror()))
+    done = std::min(done, RunFile::open(mirror(), h5::Access::read_only).generations_done());
+  return done;
+}
+
+void MirroredRunFile::finish() const {
+  std::filesystem::remove(mirror());
+}
+
+}  // namespace benthic

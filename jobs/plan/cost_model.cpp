@@ -1,0 +1,175 @@
+#include "jobs/plan/cost_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+#include "evo/condition.hpp"
+#include "io/store/run_file.hpp"
+#include "jobs/store/experiment.hpp"
+#include "jobs/store/experiment_store.hpp"
+#include "jobs/plan/farm_model.hpp"
+
+namespace benthic {
+namespace {
+
+// A number as short as it reads: 82.5, not 82.500000.
+std::string shortest_text(double value) {
+  std::ostringstream text;
+  text << std::setprecision(4) << value;
+  return text.str();
+}
+
+constexpr int kTail = 5;  // generations whose mean stands for the generations past a pilot
+// Bytes of one stored individual row besides its descriptor, and of one live cell in a worker
+// (CellStore, CellBiology with its noise generator, contacts, GRN state), measured on 0.2.0.
+constexpr double kRowBytes = 250.0;
+constexpr double kCellBytes = 8500.0;
+constexpr double kProcessBytes = 40e6;
+constexpr double kFrameCellBytes = 80.0;
+
+int elites(const JobParams& job, const Condition& condition) {
+  if (job.evo.evolution.elites == EliteRule::best) return 1;
+  return static_cast<int>(condition.objectives.size());
+}
+
+// Archive entries per generation of a novelty run in the default model: half the population.
+double archive_growth(const JobParams& job) {
+  return 0.5 * job.evo.evolution.population;
+}
+
+}  // namespace
+
+double EvaluationTimeModel::at(int generation) const {
+  if (mean_seconds.empty()) return 0;
+  if (generation < static_cast<int>(mean_seconds.size())) return mean_seconds[generation];
+  const std::size_t from = mean_seconds.size() - std::min<std::size_t>(kTail, mean_seconds.size());
+  double sum = 0;
+  for (std::size_t g = from; g < mean_seconds.size(); ++g) sum += mean_seconds[g];
+  return sum / static_cast<double>(mean_seconds.size() - from);
+}
+
+EvaluationTimeModel default_time_model(const JobParams& job) {
+  EvaluationTimeModel m;
+  // A whole-duration organism at max_cells: about 1.1 us per cell-step (docs/benchmarks.md).
+  const double steps = job.world.simulation.duration / job.world.simulation.dt;
+  m.max_seconds = 1.1e-6 * steps * job.world.simulation.max_cells;
+  for (int g = 0; g < job.evo.evolution.generations; ++g)
+    m.mean_seconds.push_back(std::min(0.005 + 0.02 * g, m.max_seconds));
+  m.bytes_per_row = 0;  // from the descriptor dimension, in plan_job
+  m.source =
+      "default model: 5 ms per evaluation at generation 0, 20 ms more per generation, at most " +
+      shortest_text(m.max_seconds) + " s (a guess; measure a pilot and use --from)";
+  return m;
+}
+
+EvaluationTimeModel measured_time_model(const std::filesystem::path& directory) {
+  std::vector<double> sum, count;
+  std::vector<std::vector<double>> samples;
+  double bytes = 0, rows = 0, longest = 0, evaluations = 0;
+  std::size_t files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(directory / "runs")) {
+    if (entry.path().extension() != ".h5") continue;
+    // A running job's run file is read through the copy that is whole right now.
+    const RunFile run =
+        RunFile::open(MirroredRunFile(entry.path()).readable_copy(), h5::Access::read_only);
+    const int done = run.generations_done();
+    for (int g = 0; g < done; ++g) {
+      if (static_cast<int>(sum.size()) <= g)
+        sum.resize(g + 1, 0.0), count.resize(g + 1, 0.0), samples.resize(g + 1);
+      for (const Individual& ind : run.generation(g)) {
+        rows += 1;
+        if (!ind.needs_evaluation) continue;
+        sum[g] += ind.evaluation.seconds, count[g] += 1, evaluations += 1;
+        samples[g].push_back(ind.evaluation.seconds);
+        longest = std::max(longest, ind.evaluation.seconds);
+      }
+    }
+    bytes += static_cast<double>(std::filesystem::file_size(entry.path()));
+    ++files;
+  }
+  EvaluationTimeModel m;
+  for (std::size_t g = 0; g < sum.size() && count[g] > 0; ++g) {
+    m.mean_seconds.push_back(sum[g] / count[g]);
+    m.samples.push_back(std::move(samples[g]));
+  }
+  if (m.mean_seconds.empty())
+    throw std::runtime_error(directory.string() + " holds no finished generation to measure");
+  m.max_seconds = longest;
+  m.bytes_per_row = rows > 0 ? bytes / rows : 0;
+  m.source = "measured in " + directory.string() + ": " + std::to_string(files) + " run files, " +
+             std::to_string(m.mean_seconds.size()) + " generations, " +
+             std::to_string(static_cast<long long>(evaluations)) +
+             " evaluations; later generations cost what its last " + std::to_string(kTail) +
+             " did (organisms usually keep getting slower: read it as a lower bound)";
+  return m;
+}
+
+double evaluations_in_generation(const JobParams& job, const std::string& condition_name,
+                                 int generation) {
+  const EvolutionParams& e = job.evo.evolution;
+  const double draws = job.world.simulation.noise_draws;
+  if (generation == 0) return draws * e.population;
+  const Condition condition = parse_condition(condition_name, job.evo.novelty);
+  const double changed = 1.0 - (1.0 - e.crossover_rate) * (1.0 - e.mutation_rate);
+  return draws * (e.population - elites(job, condition)) * changed;
+}
+
+CostPlan plan_job(const JobParams& job, int workers, const EvaluationTimeModel& times) {
+  if (workers < 1) throw std::invalid_argument("--workers must be at least 1");
+  CostPlan p;
+  const std::vector<RunSpec> runs = expand_runs(job.experiment);
+  p.runs = runs.size();
+  const int generations = job.evo.evolution.generations;
+  const double population = job.evo.evolution.population;
+  double rows_bytes = 0, archive_values = 0;
+  for (int g = 0; g < generations; ++g) {
+    double generation_cpu = 0, generation_evaluations = 0;
+    for (const RunSpec& run : runs) {
+      const double n = evaluations_in_generation(job, run.condition, g);
+      generation_evaluations += n;
+      generation_cpu += n * times.at(g);
+      const Condition condition = parse_condition(run.condition, job.evo.novelty);
+      const double dimension =
+          static_cast<double>(stored_descriptor_dimension(run.condition, job.world.descriptors));
+      rows_bytes += population *
+                    (times.bytes_per_row > 0 ? times.bytes_per_row : kRowBytes + 4.0 * dimension);
+      if (condition.uses_novelty()) {
+        // k nearest neighbours of every individual among the archive and the population.
+        const double archive = archive_growth(job) * g;
+        p.master_seconds +=
+            population * (archive + population) * dimension * MasterCosts{}.per_novelty_value;
+        archive_values += archive_growth(job) * dimension;
+      }
+    }
+    p.evaluations += generation_evaluations;
+    p.cpu_seconds += generation_cpu;
+    // Runs advance independently, so the workers share every run's evaluations; a generation
+    // still ends with its slowest evaluation, about three times the mean.
+    const double busy = std::min<double>(workers, std::max(1.0, generation_evaluations));
+    p.wall_seconds += generation_cpu / busy + 3.0 * times.at(g);
+  }
+  p.wall_seconds += p.master_seconds;
+  p.efficiency = p.wall_seconds > 0 ? p.cpu_seconds / (workers * p.wall_seconds) : 0;
+  p.worker_memory_bytes = kProcessBytes + kCellBytes * job.world.simulation.max_cells;
+  p.master_memory_bytes =
+      kProcessBytes + 8.0 * archive_values + static_cast<double>(p.runs) * population * 2000.0;
+  p.result_bytes = rows_bytes;
+  p.checkpoint_bytes = static_cast<double>(p.runs) * job.output.checkpoints_kept *
+                       (population * 1000.0 + 8.0 * archive_values / std::max<double>(1, p.runs));
+  if (job.output.trajectory_every > 0) {
+    const double trajectories =
+        static_cast<double>(p.runs) *
+        (std::ceil(static_cast<double>(generations) / job.output.trajectory_every) + 1);
+    const double frames =
+        job.world.simulation.duration / job.world.simulation.dt / job.output.frame_interval;
+    // A champion is usually large: count half of max_cells per frame.
+    p.trajectory_bytes =
+        trajectories * frames * 0.5 * job.world.simulation.max_cells * kFrameCellBytes;
+  }
+  return p;
+}
+
+}  // namespace benthic
