@@ -28,17 +28,7 @@ double reach_power(double reach, int exponent) {
                               std::to_string(exponent));
 }
 
-// Consecutive cells sensed against one list of candidate sources.
-constexpr std::size_t kSenseGroup = 32;
-// The side of the cells of space that order the sensing cells into groups (a speed knob only).
-constexpr double kSenseCell = 64.0;
 constexpr double kReachMargin = 1.001;
-// Sources that reach no farther than this many R_t0 are found through the source index's
-// buckets, the others (drained far below their initial content) are visited for every group.
-constexpr double kNearReach = 1.5;
-// The margin around a single sensing group's box within which its candidates are kept (a speed
-// knob only: a cell that moves out of it has its group's candidates collected again).
-constexpr double kKeptMargin = 16.0;
 
 // Differences of f at point +- step along x, y, z, normalised; zero when all are 0.
 template <class Field>
@@ -105,7 +95,7 @@ NutrientField::NutrientField(const NutrientParams& params)
       gradient_kappa_(params.gradient_kappa),
       gradient_step_(params.gradient_step),
       reach_exponent_(params.reach_exponent),
-      near_reach_(kNearReach * params.reach) {}
+      candidates_(params.reach) {}
 
 void NutrientField::derive(std::uint32_t i, const NutrientSource& s) {
   x_[i] = s.position.x(), y_[i] = s.position.y(), z_[i] = s.position.z();
@@ -119,24 +109,19 @@ void NutrientField::derive(std::uint32_t i, const NutrientSource& s) {
   const double zero_power = 1.0 / (inverse_reach_power_ * ratio_[i]);  // d^e at the zero
   const double zero_sq = reach_exponent_ == 1 ? zero_power * zero_power : zero_power;
   reach_sq_[i] = empty ? -1.0 : zero_sq * kReachMargin + 1.0;
-  index_.set_reach(i, reach_sq_[i]);
-  // A source outside the kept candidates that now reaches their box makes them stale (one
-  // inside them stays a candidate whatever its reach: the sums test every candidate exactly).
-  if (kept_valid_ && !kept_mark_[i] &&
-      !(box_distance_sq(kept_lo_, kept_hi_, x_[i], y_[i], z_[i]) > reach_sq_[i]))
-    kept_valid_ = false;
+  candidates_.reach_changed(i, reach());
 }
 
 void NutrientField::update(std::span<const NutrientSource> sources) {
   const std::size_t n = sources.size();
   x_.resize(n), y_.resize(n), z_.resize(n), content_.resize(n), ratio_.resize(n);
   reach_sq_.resize(n);
-  if (derived_from_.size() != n) kept_valid_ = false, kept_.clear(), kept_mark_.assign(n, 0);
+  if (derived_from_.size() != n) candidates_.resize(n);
   // Only the sources that changed since the last update are derived again (absorption drains a
   // few of them per step; their positions never change, but are compared all the same).
   const bool moved = derive_changed_sources(sources, derived_from_, false,
                                             [&](std::uint32_t i) { derive(i, sources[i]); });
-  if (moved) index_.build(sources, near_reach_, reach_sq_), kept_valid_ = false;
+  if (moved) candidates_.sources_moved(sources, reach_sq_);
 }
 
 void NutrientField::update(std::span<const NutrientSource> sources,
@@ -149,7 +134,7 @@ void NutrientField::update(std::span<const NutrientSource> sources,
     derived_from_[i] = sources[i];
     derive(i, sources[i]);
   }
-  if (moved) index_.build(sources, near_reach_, reach_sq_), kept_valid_ = false;
+  if (moved) candidates_.sources_moved(sources, reach_sq_);
 }
 
 template <int kExponent>
@@ -202,20 +187,6 @@ DoublePair NutrientField::sum_candidates(std::span<const std::uint32_t> candidat
   return total;
 }
 
-void NutrientField::collect_candidates(const Vec3& lo, const Vec3& hi,
-                                       std::vector<std::uint32_t>& out) {
-  out.clear();
-  index_.for_each_candidate(lo, hi, [&](std::uint32_t i) {
-    if (box_distance_sq(lo, hi, x_[i], y_[i], z_[i]) <= reach_sq_[i]) out.push_back(i);
-  });
-}
-
-void NutrientField::collect_candidates(std::span<const Vec3> group) {
-  Vec3 lo = group[0], hi = group[0];
-  for (const Vec3& p : group) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  collect_candidates(lo, hi, candidates_);
-}
-
 double NutrientField::available(const Vec3& point, double kappa) const {
   if (point.y() > sense_below_) return 0.0;
   return reach_exponent_ == 1 ? sum<1>(point, kappa) : sum<2>(point, kappa);
@@ -243,71 +214,16 @@ void NutrientField::sense_group(std::span<const Vec3> positions,
 }
 
 void NutrientField::sense(std::span<const Vec3> positions, std::span<double> sensed) {
-  // Candidates keep source order, and every source left out adds exactly +0 to a sum of
-  // non-negative terms: the result is the full sum's to the bit, whichever cells share a group.
-  // Groups are made of nearby cells (below sense_below, sorted by a coarse cell of space), so
-  // that each group's box, and with it its candidate list, stays small.
-  // Few cells make one group in creation order (the order of a group's cells does not matter).
-  group_cells_.clear();
-  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
-  bool single = true;
-  for (std::size_t i = 0; i < positions.size() && single; ++i) {
-    const Vec3& p = positions[i];
-    if (p.y() > sense_below_) continue;
-    lo = group_cells_.empty() ? p : Vec3(lo.cwiseMin(p));
-    hi = group_cells_.empty() ? p : Vec3(hi.cwiseMax(p));
-    group_cells_.push_back(static_cast<std::uint32_t>(i));
-    single = group_cells_.size() <= kSenseGroup;
-  }
-  if (single && lo.allFinite() && hi.allFinite()) {
-    for (std::size_t i = 0; i < positions.size(); ++i)
-      if (positions[i].y() > sense_below_) sensed[i] = 0.0;
-    if (group_cells_.empty()) return;
-    // The kept candidates serve while the group's box lies inside theirs: every source that
-    // reaches the group's box reaches theirs (rounding is monotonic), so it is among them.
-    const bool inside =
-        (kept_lo_.array() <= lo.array()).all() && (hi.array() <= kept_hi_.array()).all();
-    if (!kept_valid_ || !inside) {
-      for (const std::uint32_t k : kept_) kept_mark_[k] = 0;
-      const Vec3 margin = Vec3::Constant(kKeptMargin);
-      kept_lo_ = lo - margin, kept_hi_ = hi + margin;
-      collect_candidates(kept_lo_, kept_hi_, kept_);
-      for (const std::uint32_t k : kept_) kept_mark_[k] = 1;
-      kept_valid_ = true;
-    }
-    sense_group(positions, group_cells_, kept_, sensed);
-    return;
-  }
-  order_.clear();
-  for (std::size_t i = 0; i < positions.size(); ++i) {
-    const Vec3& p = positions[i];
-    if (p.y() > sense_below_) {
-      sensed[i] = 0.0;
-      continue;
-    }
-    // The key only orders the cells (any order gives the same sums): 21 bits per axis of
-    // floor(p / kSenseCell), wrapped; non-finite positions get whatever key the cast gives.
-    std::uint64_t key = 0;
-    for (int axis = 0; axis < 3; ++axis) {
-      const double c = p[axis] / kSenseCell;
-      const std::int64_t cell =
-          std::isfinite(c) && std::abs(c) < 1e15 ? static_cast<std::int64_t>(std::floor(c)) : 0;
-      key = (key << 21) | (static_cast<std::uint64_t>(cell) & ((1u << 21) - 1));
-    }
-    order_.emplace_back(key, static_cast<std::uint32_t>(i));
-  }
-  std::sort(order_.begin(), order_.end());
-  for (std::size_t first = 0; first < order_.size(); first += kSenseGroup) {
-    const std::size_t count = std::min(kSenseGroup, order_.size() - first);
-    group_.clear();
-    group_cells_.clear();
-    for (std::size_t g = first; g < first + count; ++g) {
-      group_.push_back(positions[order_[g].second]);
-      group_cells_.push_back(order_[g].second);
-    }
-    collect_candidates(group_);
-    sense_group(positions, group_cells_, candidates_, sensed);
-  }
+  // SPEC §5.5: c_n = the sum over sources, in source order, of A_s(P, 1); 0 above sense_below.
+  // Candidates keep source order and leave out only sources that add exactly +0 to that sum of
+  // non-negative terms: the result is the full sum's to the bit, whatever the groups.
+  for (std::size_t i = 0; i < positions.size(); ++i)
+    if (positions[i].y() > sense_below_) sensed[i] = 0.0;
+  candidates_.for_each_group(
+      positions, sense_below_, reach(),
+      [&](std::span<const std::uint32_t> cells, std::span<const std::uint32_t> near) {
+        sense_group(positions, cells, near, sensed);
+      });
 }
 
 Vec3 NutrientField::gradient(const Vec3& point) {
@@ -320,11 +236,12 @@ Vec3 NutrientField::gradient(const Vec3& point) {
         point, gradient_step_, [&](const Vec3& p) { return available(p, gradient_kappa_); });
   // The samples' box: each corner coordinate is a sample's (point[k] -+ step, rounded alike).
   const Vec3 step = Vec3::Constant(gradient_step_);
-  collect_candidates(std::array<Vec3, 2>{point - step, point + step});
+  const Vec3 lo = (point - step).cwiseMin(point + step), hi = (point - step).cwiseMax(point + step);
+  const std::span<const std::uint32_t> near = candidates_.near_box(lo, hi, reach());
   return normalised_central_difference(point, gradient_step_, [&](const Vec3& p) {
     if (p.y() > sense_below_) return 0.0;
-    return reach_exponent_ == 1 ? sum_candidates<1>(candidates_, p, gradient_kappa_)
-                                : sum_candidates<2>(candidates_, p, gradient_kappa_);
+    return reach_exponent_ == 1 ? sum_candidates<1>(near, p, gradient_kappa_)
+                                : sum_candidates<2>(near, p, gradient_kappa_);
   });
 }
 

@@ -22,7 +22,7 @@
 #include "engine/core/vec.hpp"
 #include "engine/core/world_params.hpp"
 #include "engine/world/nutrient_source.hpp"
-#include "engine/world/source_index.hpp"
+#include "engine/world/sensing_candidates.hpp"
 
 namespace benthic {
 
@@ -52,16 +52,6 @@ inline double nutrient_distance_sq(double ax, double ay, double az, const Vec3& 
   return dx * dx + dy * dy + dz * dz;
 }
 
-// The squared distance from the point (x, y, z) to the box [lo, hi] (0 inside). Written with
-// two-argument max and positive_part (maxsd, no branch), not max({0, ...}), which loops over an
-// initializer list; the same values for finite coordinates.
-inline double box_distance_sq(const Vec3& lo, const Vec3& hi, double x, double y, double z) {
-  const double gx = positive_part(std::max(lo.x() - x, x - hi.x()));
-  const double gy = positive_part(std::max(lo.y() - y, y - hi.y()));
-  const double gz = positive_part(std::max(lo.z() - z, z - hi.z()));
-  return gx * gx + gy * gy + gz * gz;
-}
-
 // A_s(point, kappa) of one source: what absorption reads, source by source (SPEC §4).
 double available_nutrient(const NutrientParams& params, const NutrientSource& source,
                           const Vec3& point, double kappa);
@@ -89,10 +79,8 @@ class NutrientField {
   double available(const Vec3& point, double kappa) const;
   // The sensed nutrient c_n of a cell centred at `point` (kappa = 1).
   double sensed(const Vec3& point) const { return available(point, 1.0); }
-  // c_n of every cell: sensed[i] = sensed(positions[i]), to the bit. Groups of consecutive cells
-  // sum only the sources that can reach their bounding box: the others would add exactly +0.
-  // When the cells form a single group, its candidates are those of a box around it, kept from
-  // call to call while the cells stay inside that box and no other source comes within reach.
+  // c_n of every cell: sensed[i] = sensed(positions[i]), to the bit. Each group of nearby cells
+  // sums only the sources that SensingCandidates lists for it: the others would add exactly +0.
   void sense(std::span<const Vec3> positions, std::span<double> sensed);
   // The normalised central-difference gradient of `available(., gradient_kappa)` sampled at
   // point +- gradient_step along x, y, z; the zero vector when every difference is 0. The
@@ -110,14 +98,12 @@ class NutrientField {
   template <int kExponent>
   DoublePair sum_candidates(std::span<const std::uint32_t> candidates, const Vec3& a, const Vec3& b,
                             double kappa) const;
-  // The sources whose reach_sq the box [lo, hi] is within, in source order.
-  void collect_candidates(const Vec3& lo, const Vec3& hi, std::vector<std::uint32_t>& out);
-  void collect_candidates(std::span<const Vec3> group);
   // Sums the cells `cells` (indices into positions) against `candidates`, two at a time.
   void sense_group(std::span<const Vec3> positions, std::span<const std::uint32_t> cells,
                    std::span<const std::uint32_t> candidates, std::span<double> sensed) const;
   // Derives the snapshot of source i from s.
   void derive(std::uint32_t i, const NutrientSource& s);
+  SensingCandidates::Reach reach() const { return {x_, y_, z_, reach_sq_}; }
 
   double inverse_reach_power_;  // 1 / R_t0^e
   double sense_below_;
@@ -130,18 +116,7 @@ class NutrientField {
   // safety margin); negative for a source with nothing to give.
   std::vector<double> reach_sq_;
   std::vector<NutrientSource> derived_from_;  // the sources as update() last derived them
-  double near_reach_;                         // the source index's bucket side
-  SourceIndex index_;                         // the sources that may reach a group's box
-  std::vector<std::uint32_t> candidates_;     // sources that may reach the current group of cells
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> order_;  // cells below sense_below, by place
-  std::vector<Vec3> group_;                                     // positions of the current group
-  std::vector<std::uint32_t> group_cells_;                      // a single group's cells
-  // The single group's kept candidates: the sources within reach of the box [kept_lo_, kept_hi_]
-  // (valid while kept_valid_), with kept_mark_[i] set for each of them.
-  bool kept_valid_ = false;
-  Vec3 kept_lo_ = Vec3::Zero(), kept_hi_ = Vec3::Zero();
-  std::vector<std::uint32_t> kept_;
-  std::vector<std::uint8_t> kept_mark_;
+  SensingCandidates candidates_;              // which sources each group of cells sums
 };
 
 }  // namespace benthic

@@ -10,15 +10,27 @@
 // depend on the index.
 #pragma once
 
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <span>
 #include <vector>
 
+#include "engine/core/positive_part.hpp"
 #include "engine/core/vec.hpp"
 #include "engine/world/nutrient_source.hpp"
 
 namespace benthic {
+
+// The squared distance from the point (x, y, z) to the box [lo, hi] (0 inside). Written with
+// two-argument max and positive_part (maxsd, no branch), not max({0, ...}), which loops over an
+// initializer list; the same values for finite coordinates.
+inline double box_distance_sq(const Vec3& lo, const Vec3& hi, double x, double y, double z) {
+  const double gx = positive_part(std::max(lo.x() - x, x - hi.x()));
+  const double gy = positive_part(std::max(lo.y() - y, y - hi.y()));
+  const double gz = positive_part(std::max(lo.z() - z, z - hi.z()));
+  return gx * gx + gy * gy + gz * gz;
+}
 
 class SourceIndex {
  public:
