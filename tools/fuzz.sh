@@ -5,12 +5,17 @@
 # FUZZ_PLAIN=1, the plain mutation loop of the release build. The executions of each target and
 # what it found are appended to BUILD/fuzz-summary.txt; a crash leaves its input in
 # BUILD/tests/fuzz (crash-*, hang-*, or libFuzzer's crash-<sha1>), and the run stops there.
+# FUZZ_SEED (default 1) seeds the mutations: runs with other seeds explore other inputs, so a
+# long campaign may be made of chunks (FUZZ_SEED=2 tools/fuzz.sh 250000 run_file, ...). The HDF5
+# targets run with BENTHIC_HDF5_READ_SECONDS=2 (a reading child that loops is ended after 2 s,
+# not 60) and, in the plain driver, a 256 MiB data cap (--memory-mb; docs/bad-input.md).
 #   tools/fuzz.sh [RUNS] [TARGET...]      targets: job_file genome run_file checkpoint
 #                                                   experiment_file trajectory
 set -eu
 runs=${1:-1000000}
 [ $# -gt 0 ] && shift
 targets=${*:-job_file genome run_file checkpoint experiment_file trajectory}
+seed=${FUZZ_SEED:-1}
 if [ "${FUZZ_PLAIN:-0}" != 1 ] && command -v clang++-14 >/dev/null; then
   preset=fuzz
 else
@@ -24,22 +29,23 @@ cmake --build --preset $preset -j "${JOBS:-$(nproc)}" --target benthic $fuzz_tar
 dir=$PWD/$build/tests/fuzz
 tests/fuzz/make_corpus.sh "$build/jobs/benthic" "$dir/seeds/hdf5"
 summary=$build/fuzz-summary.txt
-echo "== $(date -u '+%Y-%m-%d %H:%M UTC') $(git rev-parse --short HEAD 2>/dev/null) $preset, $runs runs each" >>"$summary"
+echo "== $(date -u '+%Y-%m-%d %H:%M UTC') $(git rev-parse --short HEAD 2>/dev/null) $preset, $runs runs each, seed $seed" >>"$summary"
 for t in $targets; do
   # libhdf5 leaks a few blocks on some damaged files (docs/bad-input.md): no leak check there.
   case $t in
-    job_file | genome) seeds=$dir/seeds/$t leaks=1 ;;
-    *) seeds=$dir/seeds/hdf5/$t leaks=0 ;;
+    job_file | genome) seeds=$dir/seeds/$t leaks=1 cap="" ;;
+    *) seeds=$dir/seeds/hdf5/$t leaks=0 cap="--timeout 20 --memory-mb 256" ;;
   esac
-  log=$dir/fuzz_$t.log
+  log=$dir/fuzz_$t-seed$seed.log
   if [ $preset = fuzz ]; then
     mkdir -p "$dir/corpus/$t"
-    (cd "$dir" && ASAN_OPTIONS=detect_leaks=$leaks ./fuzz_$t -runs="$runs" -seed=1 -rss_limit_mb=4096 -timeout=100 -detect_leaks=$leaks -print_final_stats=1 \
+    (cd "$dir" && ASAN_OPTIONS=detect_leaks=$leaks BENTHIC_HDF5_READ_SECONDS=2 ./fuzz_$t -runs="$runs" -seed="$seed" -rss_limit_mb=4096 -timeout=100 -detect_leaks=$leaks -print_final_stats=1 \
       "corpus/$t" "$seeds") >"$log" 2>&1 || { tail -40 "$log"; echo "fuzz_$t: FAILED: a crash, a hang or an error (see $log)" | tee -a "$summary"; exit 1; }
     line=$(grep -E '^Done [0-9]+ runs' "$log" | tail -1)
     echo "fuzz_$t: $line" | tee -a "$summary"
   else
-    (cd "$dir" && ./fuzz_$t --runs "$runs" --seed 1 "$seeds") >"$log" 2>&1 ||
+    # shellcheck disable=SC2086 # $cap is a list of options
+    (cd "$dir" && BENTHIC_HDF5_READ_SECONDS=2 ./fuzz_$t --runs "$runs" --seed "$seed" $cap "$seeds") >"$log" 2>&1 ||
       { tail -20 "$log"; echo "fuzz_$t: FAILED: a crash, a hang or an error (see $log)" | tee -a "$summary"; exit 1; }
     tail -1 "$log" | tee -a "$summary"
   fi

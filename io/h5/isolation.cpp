@@ -8,6 +8,8 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -15,12 +17,25 @@
 
 namespace benthic::h5 {
 
+double base_read_seconds() {
+  // Read at each call (no state kept): a slow shared filesystem may need more, the fuzz targets
+  // less (docs/bad-input.md).
+  const char* text = std::getenv("BENTHIC_HDF5_READ_SECONDS");
+  if (text == nullptr || *text == '\0') return kBaseReadSeconds;
+  char* end = nullptr;
+  const double seconds = std::strtod(text, &end);
+  if (*end != '\0' || !(seconds > 0) || !std::isfinite(seconds))
+    throw StoreError("BENTHIC_HDF5_READ_SECONDS", "",
+                     "must be a positive number of seconds, not '" + std::string(text) + "'");
+  return seconds;
+}
+
 void survive_reading(const std::filesystem::path& file, const std::function<void()>& read,
                      double seconds) {
   if (seconds <= 0) {
     std::error_code error;
     const std::uintmax_t size = std::filesystem::file_size(file, error);
-    seconds = 60 + (error ? 0.0 : static_cast<double>(size) / 5e6);
+    seconds = base_read_seconds() + (error ? 0.0 : static_cast<double>(size) / 5e6);
   }
   int ends[2];
   if (::pipe(ends) != 0) {

@@ -11,6 +11,13 @@
 
 namespace benthic::h5 {
 
+inline constexpr double kBaseReadSeconds = 60;
+
+// The time a child may take to read any file before the part that grows with its size:
+// BENTHIC_HDF5_READ_SECONDS if set (a StoreError naming it if it is not a positive number), else
+// kBaseReadSeconds.
+double base_read_seconds();
+
 // Runs `read` in a forked child process. Returns when the child finished `read` (whether it
 // returned or threw: the caller's own read then gives the same result or the same error);
 // throws StoreError(file, "", "damaged HDF5 file: reading it crashed the HDF5 library (...)")
@@ -19,6 +26,7 @@ namespace benthic::h5 {
 // with the parent and leaves with _exit. `seconds` 0 (the default): 60 s plus one per 5 MB of the
 // file, far more than a whole file takes to read, and short enough for a user waiting on a file
 // that makes the library loop (fuzzing found a trajectory whose damaged global heap does).
+// The environment variable BENTHIC_HDF5_READ_SECONDS replaces the 60 s (base_read_seconds).
 void survive_reading(const std::filesystem::path& file, const std::function<void()>& read,
                      double seconds = 0);
 

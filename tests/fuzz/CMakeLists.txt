@@ -52,6 +52,11 @@ foreach(target ${fuzz_text_targets} ${fuzz_hdf5_targets})
   else()
     add_executable(fuzz_${target} ${source} mutation_driver.cpp)
     set(short_run fuzz_${target} --seconds ${fuzz_seconds_${target}} --seed 1 ${seed_dir})
+    # The HDF5 targets with a 256 MiB data cap (not under ASan, whose shadow memory counts
+    # against it): damaged variable-length lengths then fail at once instead of zeroing GiBs.
+    if(target IN_LIST fuzz_hdf5_targets AND NOT BENTHIC_SANITIZE)
+      list(APPEND short_run --timeout 20 --memory-mb 256)
+    endif()
   endif()
   target_link_libraries(fuzz_${target} PRIVATE io)
   target_include_directories(fuzz_${target} PRIVATE ${PROJECT_SOURCE_DIR})
@@ -62,8 +67,13 @@ foreach(target ${fuzz_text_targets} ${fuzz_hdf5_targets})
   set_tests_properties(fuzz_${target} PROPERTIES LABELS "fuzz" TIMEOUT 120)
   if(target IN_LIST fuzz_hdf5_targets)
     set_tests_properties(fuzz_${target} PROPERTIES FIXTURES_REQUIRED fuzz_corpus)
+    # A reading child gets 2 s, not 60 (io/h5/isolation.hpp): the inputs on which libhdf5 loops
+    # then cost 2 s each.
     if(BENTHIC_FUZZ OR BENTHIC_SANITIZE)
-      set_tests_properties(fuzz_${target} PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+      set_tests_properties(fuzz_${target} PROPERTIES ENVIRONMENT
+                                                     "ASAN_OPTIONS=detect_leaks=0;BENTHIC_HDF5_READ_SECONDS=2")
+    else()
+      set_tests_properties(fuzz_${target} PROPERTIES ENVIRONMENT "BENTHIC_HDF5_READ_SECONDS=2")
     endif()
   endif()
 endforeach()

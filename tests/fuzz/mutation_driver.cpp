@@ -7,8 +7,15 @@
 // crash-<target>-<pid> in the working directory (the signal handler writes it) and ends the
 // process as the signal would.
 //
-//   fuzz_job_file [--runs N] [--seconds S] [--seed K] [--max-length L] SEED_FILE_OR_DIR...
+// --memory-mb M caps the process's data segment (RLIMIT_DATA, inherited by the reading child of
+// the HDF5 targets): a damaged variable-length length makes libhdf5 allocate and zero up to
+// 4 GiB before it fails, which at a million executions costs hours; with a cap the allocation
+// fails at once and the reader's error path runs all the same.
+//
+//   fuzz_job_file [--runs N] [--seconds S] [--seed K] [--max-length L] [--timeout S]
+//                 [--memory-mb M] SEED_FILE_OR_DIR...
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -213,7 +220,7 @@ extern "C" void on_timeout(int) {
 [[noreturn]] void usage(const char* program) {
   std::cerr << "usage: " << program
             << " [--runs N] [--seconds S] [--seed K] [--max-length L] [--timeout S] "
-               "SEED_FILE_OR_DIR...\n";
+               "[--memory-mb M] SEED_FILE_OR_DIR...\n";
   std::exit(2);
 }
 
@@ -234,6 +241,7 @@ int main(int argc, char** argv) {
   double seconds = 0;
   std::uint64_t seed = 1;
   std::size_t max_length = 1 << 20;
+  std::uint64_t memory_mb = 0;  // 0: no cap
   std::vector<Bytes> seeds;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -248,12 +256,21 @@ int main(int argc, char** argv) {
       timeout_seconds = static_cast<unsigned>(std::strtoul(argv[++i], nullptr, 10));
     else if (arg == "--max-length" && has_value)
       max_length = std::strtoull(argv[++i], nullptr, 10);
+    else if (arg == "--memory-mb" && has_value)
+      memory_mb = std::strtoull(argv[++i], nullptr, 10);
     else if (arg.rfind("--", 0) == 0)
       usage(argv[0]);
     else
       add_seeds(arg, seeds);
   }
   if (seeds.empty()) usage(argv[0]);
+  if (memory_mb > 0) {
+    const rlimit cap{memory_mb << 20, memory_mb << 20};
+    if (::setrlimit(RLIMIT_DATA, &cap) != 0) {
+      std::perror("fuzz driver: setrlimit(RLIMIT_DATA)");
+      return 2;
+    }
+  }
   if (runs == 0 && seconds <= 0) seconds = 10;
   const std::string name = std::filesystem::path(argv[0]).filename().string();
   std::snprintf(crash_file, sizeof crash_file, "crash-%s-%d", name.c_str(),

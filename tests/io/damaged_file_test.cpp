@@ -10,8 +10,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "io/store/experiment_file.hpp"
+#include <cstdlib>
+
 #include "io/h5/isolation.hpp"
+#include "io/store/experiment_file.hpp"
+#include "io/store/trajectory_file.hpp"
 #include "io/store_testing.hpp"
 
 namespace benthic {
@@ -42,6 +45,36 @@ TEST(DamagedFiles, AReadThatOnlyThrowsIsLeftToTheCaller) {
                     "x.h5", [] { ::pause(); }, 0.2);
               }),
               HasSubstr("did not finish reading it in 0 s"));
+}
+
+// BENTHIC_HDF5_READ_SECONDS replaces the 60 s a reading child gets (a slow shared filesystem may
+// need more, the fuzz targets take 2): the trajectory on which libhdf5 loops (the slow test waits
+// the whole minute for it) is refused after 1 s, and a value that is not a positive number is an
+// error naming the variable.
+class ReadSecondsVariable {
+ public:
+  explicit ReadSecondsVariable(const char* value) {
+    ::setenv("BENTHIC_HDF5_READ_SECONDS", value, 1);
+  }
+  ~ReadSecondsVariable() { ::unsetenv("BENTHIC_HDF5_READ_SECONDS"); }
+};
+
+TEST(DamagedFiles, TheReadTimeLimitComesFromTheEnvironmentWhenSet) {
+  EXPECT_EQ(h5::base_read_seconds(), h5::kBaseReadSeconds);
+  {
+    const ReadSecondsVariable one("1");
+    EXPECT_EQ(h5::base_read_seconds(), 1.0);
+    EXPECT_THAT(
+        test::store_error_of([] { read_trajectory(kDamaged / "trajectory-hangs-hdf5.h5"); }),
+        HasSubstr("damaged HDF5 file: the HDF5 library did not finish reading it in 1 s"));
+  }
+  for (const char* bad : {"0", "-3", "soon", "2s", "nan", "inf"}) {
+    const ReadSecondsVariable wrong(bad);
+    EXPECT_THAT(test::store_error_of([] { h5::base_read_seconds(); }),
+                HasSubstr("BENTHIC_HDF5_READ_SECONDS: must be a positive number of seconds, not '" +
+                          std::string(bad) + "'"))
+        << bad;
+  }
 }
 
 // The child held the parent's descriptors, the experiment directory's lock among them: a
