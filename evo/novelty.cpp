@@ -26,7 +26,7 @@ class NearestSquares {
     return kept_.size() < k_ ? std::numeric_limits<double>::infinity() : kept_.back();
   }
   void offer(double squared) {
-    if (k_ == 0 || !(squared < bound())) return;
+    if (!(squared < bound())) return;  // bound() is -inf when k_ == 0
     if (kept_.size() == k_) kept_.pop_back();
     kept_.insert(std::upper_bound(kept_.begin(), kept_.end(), squared), squared);
   }

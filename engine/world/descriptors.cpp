@@ -297,7 +297,11 @@ std::size_t nm0_dimension(const DescriptorParams&) {
 }
 std::vector<std::string> nm0_names(std::size_t dimension) {
   if (dimension != Descriptors{}.nm0.size()) return {};
-  return {"nm0_survival", "nm0_max_cells", "nm0_lowest_centre"};
+  std::vector<std::string> names(dimension);
+  names[kNm0Survival] = "nm0_survival";
+  names[kNm0MaxCells] = "nm0_max_cells";
+  names[kNm0LowestCentre] = "nm0_lowest_centre";
+  return names;
 }
 std::vector<double> nm0_values(const Descriptors& measured) {
   return {measured.nm0.begin(), measured.nm0.end()};

@@ -29,9 +29,11 @@ inline constexpr int kSnapshots = 5;
 inline constexpr double kDepthUnit = 40.0;  // SPEC §7 measures depths in base-cell radii
 inline constexpr double kUnreachedSnapshotCount = -10.0;
 inline constexpr double kSnapshotMinimumStart = 10000.0;
+// Where Nm0's values sit (SPEC §7): what a stored Nm0 is read back by.
+inline constexpr std::size_t kNm0Survival = 0, kNm0MaxCells = 1, kNm0LowestCentre = 2;
 
 struct Descriptors {
-  std::array<double, 3> nm0{};
+  std::array<double, 3> nm0{};  // {survival, max cells, lowest centre / 40}: see kNm0MaxCells
   std::array<double, 2 * kSnapshots> nm1{};  // {count, min y / 40} per snapshot
   std::vector<double> nm2;  // kSnapshots images of image_size^2 values, one after another
   friend bool operator==(const Descriptors&, const Descriptors&) = default;

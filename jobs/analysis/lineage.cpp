@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "evo/condition.hpp"
 #include "io/store/run_file.hpp"
 #include "jobs/analysis/stored_runs.hpp"
 
@@ -20,7 +21,9 @@ Genealogy read_genealogy(const std::string& run_file) {
   Genealogy g;
   g.run = header.spec.name();
   g.condition = header.spec.condition;
-  const bool nm0 = header.descriptor_dimension == 3;  // survival and nm0 store Nm0
+  // The cell count comes from Nm0, which the runs of some conditions store (the table says which).
+  const ConditionRow* condition = find_condition(header.spec.condition);
+  const bool nm0 = condition != nullptr && condition->measured == Descriptor::nm0;
   for (int generation = 0; generation < file.generations_done(); ++generation) {
     const std::vector<Individual> population = file.generation(generation);
     for (std::size_t k = 0; k < population.size(); ++k) {
@@ -35,7 +38,8 @@ Genealogy read_genealogy(const std::string& run_file) {
       n.survival = ind.evaluation.survival;
       n.novelty = ind.novelty;
       n.reused = !ind.needs_evaluation;
-      if (nm0 && ind.evaluation.descriptor.size() == 3) n.cells = ind.evaluation.descriptor[1];
+      if (nm0 && ind.evaluation.descriptor.size() == Descriptors{}.nm0.size())
+        n.cells = ind.evaluation.descriptor[kNm0MaxCells];
       g.index[n.id] = g.nodes.size();
       g.nodes.push_back(n);
     }
