@@ -9,10 +9,10 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "io/genome_file.hpp"
+#include "io/genome/genome_file.hpp"
 #include "io/job/job_file.hpp"
-#include "jobs/cli/commands.hpp"
 #include "jobs/analysis/stored_genome.hpp"
+#include "jobs/cli/commands.hpp"
 
 namespace benthic {
 namespace {

@@ -19,21 +19,21 @@
 
 #include "evo/evaluator.hpp"
 #include "evo/run.hpp"
-#include "io/store/experiment_file.hpp"
-#include "io/genome_file.hpp"
+#include "io/genome/genome_file.hpp"
 #include "io/h5/attribute.hpp"
 #include "io/h5/file.hpp"
+#include "io/h5/store_error.hpp"
 #include "io/job/job_file.hpp"
+#include "io/store/experiment_file.hpp"
 #include "io/store/model_revision_check.hpp"
 #include "io/store/run_file.hpp"
-#include "io/h5/store_error.hpp"
 #include "io/store/trajectory_file.hpp"
+#include "jobs/analysis/stored_genome.hpp"
 #include "jobs/cli/cli_checks.hpp"
 #include "jobs/cli/commands.hpp"
 #include "jobs/cli/descriptors_json.hpp"
-#include "jobs/farm/evaluator_factory.hpp"
 #include "jobs/cli/shipped_scripts.hpp"
-#include "jobs/analysis/stored_genome.hpp"
+#include "jobs/farm/evaluator_factory.hpp"
 #include "jobs/store/trajectory_recording.hpp"
 
 namespace benthic {
@@ -390,10 +390,11 @@ void add_replay_command(CLI::App& app, const Console& console) {
                    "light")
       ->check(CLI::IsMember({"light", "nutrient", "state", "place"}));
   command
-      ->add_option("--movie", args->movie,
-                   "also make a movie of the development (every frame, fixed axes, the time in "
-                   "the corner; cells depth-shaded, orange in the mud, blue in the water, or "
-                   "coloured by --colour state|nutrient) with jobs/scripts/organism_movie.py and ffmpeg")
+      ->add_option(
+          "--movie", args->movie,
+          "also make a movie of the development (every frame, fixed axes, the time in "
+          "the corner; cells depth-shaded, orange in the mud, blue in the water, or "
+          "coloured by --colour state|nutrient) with jobs/scripts/organism_movie.py and ffmpeg")
       ->type_name("OUT.mp4|OUT.gif");
   command->add_option("--fps", args->fps, "the movie's frames per second (default 12)")
       ->check(CLI::PositiveNumber);

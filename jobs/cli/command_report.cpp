@@ -12,16 +12,16 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "io/genome_file.hpp"
+#include "io/genome/genome_file.hpp"
 #include "io/job/job_file.hpp"
 #include "io/store/run_file.hpp"
-#include "jobs/cli/commands.hpp"
 #include "jobs/analysis/compare.hpp"
-#include "jobs/cli/grouping_arguments.hpp"
 #include "jobs/analysis/lineage.hpp"
+#include "jobs/analysis/stored_genome.hpp"
+#include "jobs/cli/commands.hpp"
+#include "jobs/cli/grouping_arguments.hpp"
 #include "jobs/cli/shell_quote.hpp"
 #include "jobs/cli/shipped_scripts.hpp"
-#include "jobs/analysis/stored_genome.hpp"
 
 namespace benthic {
 namespace {

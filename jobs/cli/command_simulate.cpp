@@ -15,7 +15,7 @@
 
 #include "engine/world/simulate.hpp"
 #include "evo/generation_stats.hpp"
-#include "io/genome_file.hpp"
+#include "io/genome/genome_file.hpp"
 #include "io/job/job_file.hpp"
 #include "io/store/trajectory_file.hpp"
 #include "jobs/cli/commands.hpp"

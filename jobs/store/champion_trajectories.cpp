@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "io/genome_file.hpp"
+#include "io/genome/genome_file.hpp"
 #include "jobs/farm/evaluator_factory.hpp"
 #include "jobs/store/trajectory_recording.hpp"
 

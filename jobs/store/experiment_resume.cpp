@@ -19,7 +19,7 @@
 #include "engine/world/descriptors.hpp"
 #include "engine/world/simulate.hpp"
 #include "evo/breeding.hpp"
-#include "io/genome_file.hpp"
+#include "io/genome/genome_file.hpp"
 #include "io/h5/atomic_file.hpp"
 #include "io/job/job_file.hpp"
 #include "io/store/checkpoint.hpp"

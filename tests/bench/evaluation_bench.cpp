@@ -9,7 +9,7 @@
 #include "engine/grn/random_genome.hpp"
 #include "engine/world/simulate.hpp"
 #include "evo/breeding.hpp"
-#include "io/genome_file.hpp"
+#include "io/genome/genome_file.hpp"
 #include "io/job/job_params.hpp"
 
 namespace benthic {

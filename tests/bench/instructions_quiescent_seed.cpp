@@ -13,7 +13,7 @@
 
 #include "engine/grn/random_genome.hpp"
 #include "engine/world/simulate.hpp"
-#include "io/genome_file.hpp"
+#include "io/genome/genome_file.hpp"
 
 int main(int argc, char** argv) {
   using namespace benthic;

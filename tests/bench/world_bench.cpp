@@ -7,7 +7,7 @@
 #include <map>
 
 #include "engine/world/world.hpp"
-#include "io/genome_file.hpp"
+#include "io/genome/genome_file.hpp"
 
 namespace benthic {
 namespace {

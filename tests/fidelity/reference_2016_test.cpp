@@ -13,7 +13,7 @@
 
 #include "engine/world/simulate.hpp"
 #include "engine/world/world.hpp"
-#include "io/genome_file.hpp"
+#include "io/genome/genome_file.hpp"
 
 namespace benthic {
 namespace {

@@ -21,7 +21,7 @@
 
 #include "engine/world/simulate.hpp"
 #include "evo/generation_stats.hpp"
-#include "io/genome_file.hpp"
+#include "io/genome/genome_file.hpp"
 #include "jobs/analysis/statistics.hpp"
 
 namespace benthic {

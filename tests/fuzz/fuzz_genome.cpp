@@ -3,7 +3,7 @@
 #include <string_view>
 
 #include "engine/core/world_params.hpp"
-#include "io/genome_file.hpp"
+#include "io/genome/genome_file.hpp"
 #include "tests/fuzz/fuzz_target.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -10,13 +10,13 @@
 #include <filesystem>
 #include <string>
 
-#include "io/store/checkpoint.hpp"
-#include "io/store/experiment_file.hpp"
-#include "io/genome_file.hpp"
+#include "io/genome/genome_file.hpp"
+#include "io/h5/store_error.hpp"
 #include "io/job/job_errors.hpp"
 #include "io/job/job_file.hpp"
+#include "io/store/checkpoint.hpp"
+#include "io/store/experiment_file.hpp"
 #include "io/store/run_file.hpp"
-#include "io/h5/store_error.hpp"
 #include "io/store/trajectory_file.hpp"
 #include "tests/fuzz/fuzz_target.hpp"
 

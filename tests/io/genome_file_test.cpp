@@ -1,7 +1,7 @@
 // Genome files (docs/genome-file.md, SPEC.md §10): round trips of the project's format, the
 // import of the 2016 program's files, the bias-dropping warning, and one clear error per kind of
 // bad file.
-#include "io/genome_file.hpp"
+#include "io/genome/genome_file.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

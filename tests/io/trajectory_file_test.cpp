@@ -11,7 +11,7 @@
 #include <set>
 
 #include "engine/genomes.hpp"
-#include "io/genome_file.hpp"
+#include "io/genome/genome_file.hpp"
 #include "io/h5/file.hpp"
 #include "io/job/job_file.hpp"
 #include "io/store_testing.hpp"

@@ -15,7 +15,7 @@
 #include <sstream>
 
 #include "engine/world/simulate.hpp"
-#include "io/genome_file.hpp"
+#include "io/genome/genome_file.hpp"
 #include "io/job/job_file.hpp"
 #include "io/store/trajectory_file.hpp"
 

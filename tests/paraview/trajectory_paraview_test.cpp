@@ -9,11 +9,11 @@
 #include <sstream>
 
 #include "engine/genomes.hpp"
-#include "io/genome_file.hpp"
+#include "io/genome/genome_file.hpp"
 #include "io/job/job_file.hpp"
 #include "io/recorded_trajectory.hpp"
-#include "io/store_testing.hpp"
 #include "io/store/trajectory_file.hpp"
+#include "io/store_testing.hpp"
 
 namespace benthic {
 namespace {

@@ -1,6 +1,10 @@
 // Genome files: the project's human-readable JSON genome format and the import of the 2016
 // program's GRN files (SPEC.md §10). The format is documented field by field in
 // docs/genome-file.md.
+//
+// The API of io/genome/: genome_file.cpp detects the format and reads and writes files,
+// benthic_format.cpp reads and writes the project's format, format_2016.cpp imports the 2016
+// one, and genome_checks holds the checks both readers share.
 #pragma once
 
 #include <filesystem>
