@@ -1,5 +1,5 @@
-// Job files: TOML -> JobParams with every error reported at once, and the resolved job written
-// back as TOML or JSON.
+// Job files: TOML -> JobParams with every error reported at once (job_file.cpp), and the
+// resolved job written back as TOML or JSON (job_writing.cpp).
 //
 // A value comes from, in increasing precedence: the preset's defaults (`preset = "paper"` or
 // `"original-2016"` at the top of the file, or `--set preset=...`; paper when absent), the job
