@@ -1,10 +1,10 @@
 // `benthic replay RUN.h5 [--generation G] [--genome ID|best] --out OUT.h5 [--png DIR] ...`: one
 // stored genome of a run re-simulated in the run's own world (DESIGN.md, "Store seeds, replay for
 // trajectories"): its trajectory, its results, and whether they equal, bit for bit, what the run
-// file stored for it. A difference is a determinism bug, so it is the command's failure.
+// file stored for it. A difference is a determinism bug, so it is the command's failure. The
+// replay and the comparison are jobs/analysis/genome_replay; here are the command's options, the
+// pictures and movie drawn by the shipped scripts, and the report (text or --json).
 #include <algorithm>
-#include <bit>
-#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -19,22 +19,19 @@
 
 #include "evo/evaluator.hpp"
 #include "evo/run.hpp"
-#include "io/genome/genome_file.hpp"
-#include "io/h5/attribute.hpp"
-#include "io/h5/file.hpp"
 #include "io/h5/store_error.hpp"
 #include "io/job/job_file.hpp"
 #include "io/store/experiment_file.hpp"
 #include "io/store/model_revision_check.hpp"
 #include "io/store/run_file.hpp"
 #include "io/store/trajectory_file.hpp"
+#include "jobs/analysis/genome_replay.hpp"
 #include "jobs/analysis/stored_genome.hpp"
 #include "jobs/cli/cli_checks.hpp"
 #include "jobs/cli/commands.hpp"
 #include "jobs/cli/descriptors_json.hpp"
 #include "jobs/cli/shipped_scripts.hpp"
 #include "jobs/farm/evaluator_factory.hpp"
-#include "jobs/store/trajectory_recording.hpp"
 
 namespace benthic {
 namespace {
@@ -66,52 +63,6 @@ Chosen choose_genome(const ReplayArguments& args) {
                                  chosen.header.provenance.program_version, "replaying it");
   return chosen;
 }
-
-bool same_bits(double a, double b) {
-  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-}
-
-// The index of the first value that differs bit for bit, the shorter length when one is a prefix
-// of the other; nullopt when the two are identical.
-std::optional<std::size_t> first_difference(const std::vector<double>& a,
-                                            const std::vector<double>& b) {
-  const std::size_t n = std::min(a.size(), b.size());
-  for (std::size_t i = 0; i < n; ++i)
-    if (!same_bits(a[i], b[i])) return i;
-  if (a.size() != b.size()) return n;
-  return std::nullopt;
-}
-
-// What the replay found, next to what the run file stored.
-struct Replay {
-  Descriptor descriptor = Descriptor::none;
-  Evaluation evaluation;    // evaluate_genome: the very call the run's evaluator made
-  SimulationResult traced;  // the same simulation with the trajectory recorder attached
-  int frames = 0;
-  std::vector<std::string> pictures;
-  std::string movie;
-
-  bool survival_matches(const Evaluation& stored) const {
-    return same_bits(evaluation.survival, stored.survival);
-  }
-  bool descriptor_matches(const Evaluation& stored) const {
-    return !first_difference(evaluation.descriptor, stored.descriptor);
-  }
-  bool failure_matches(const Evaluation& stored) const {
-    return evaluation.failed == stored.failed && evaluation.failure_reason == stored.failure_reason;
-  }
-  // Recording must not change the simulation (the recorder only reads the world).
-  bool trace_agrees() const {
-    return traced.failed == evaluation.failed &&
-           (traced.failed || same_bits(traced.survival, evaluation.survival)) &&
-           !first_difference(shape_of(descriptor).values(traced.descriptors),
-                             evaluation.descriptor);
-  }
-  bool identical(const Evaluation& stored) const {
-    return survival_matches(stored) && descriptor_matches(stored) && failure_matches(stored) &&
-           trace_agrees();
-  }
-};
 
 std::string exact(double value) {
   char text[40];
@@ -175,28 +126,9 @@ std::vector<std::string> draw_pictures(const ReplayArguments& args) {
   return written;
 }
 
+// The replay, and the pictures and the movie drawn from its trajectory when asked for.
 Replay replay(const ReplayArguments& args, const Chosen& chosen) {
-  const JobParams& job = chosen.job;
-  const Individual& ind = chosen.individual;
-  Replay r;
-  r.descriptor = parse_condition(chosen.header.spec.condition, job.evo.novelty).descriptor;
-  r.evaluation = evaluate_genome(job.world, ind.genome, r.descriptor, job.guards);
-
-  TrajectoryInfo info;
-  info.job_json = chosen.header.job_json;
-  info.genome_json = genome_to_json(ind.genome, {{"run_file", args.run_file},
-                                                 {"run", chosen.header.spec.name()},
-                                                 {"generation", chosen.generation},
-                                                 {"genome_id", value_of(ind.id)}});
-  info.run = chosen.header.spec.name();
-  info.generation = chosen.generation;
-  info.genome = ind.id;
-  info.survival = ind.evaluation.survival;
-  info.program_version = BENTHIC_VERSION;
-  r.traced = record_trajectory(args.out, job.world, ind.genome, job.output.frame_interval, info,
-                               job.guards);
-  r.frames = h5::read_attribute<std::int32_t>(
-      h5::open_schema(args.out, kTrajectorySchema, kTrajectorySchemaVersion), "frames");
+  Replay r = replay_stored_genome(chosen, args.run_file, args.out);
   if (!args.png.empty()) r.pictures = draw_pictures(args);
   if (!args.movie.empty()) r.movie = make_movie(args);
   return r;
