@@ -114,6 +114,28 @@ void update_trajectories(const ExperimentLayout& layout, int from_generation, co
   }
 }
 
+// The files a kill left half-written: the temporary beside a file being replaced atomically
+// (io/h5/atomic_file.hpp: experiment.h5, status.json, checkpoints, trajectories). Nothing reads
+// them and the resumed job writes their targets again; left, they would only take space and
+// confuse a user listing the directory.
+void remove_leftover_temporaries(const ExperimentLayout& layout, const std::vector<RunSpec>& specs,
+                                 std::vector<std::string>& notes) {
+  std::vector<std::filesystem::path> directories{layout.directory, layout.directory / "runs"};
+  for (const RunSpec& spec : specs) {
+    directories.push_back(layout.checkpoint_directory(spec));
+    directories.push_back(layout.trajectory_directory(spec));
+  }
+  for (const std::filesystem::path& directory : directories) {
+    std::error_code error;
+    for (const auto& entry : std::filesystem::directory_iterator(directory, error)) {
+      const std::filesystem::path& path = entry.path();
+      if (!entry.is_regular_file() || path.extension() != ".tmp") continue;
+      std::filesystem::remove(path);
+      notes.push_back("removed " + path.string() + ", a file a kill left half-written");
+    }
+  }
+}
+
 // Checkpoints newer than the one a run resumes from (damaged ones, or ones a kill left ahead of
 // the run file) would only confuse a later resume; the run writes them again.
 void remove_checkpoints_after(const std::filesystem::path& directory, int generation) {
@@ -359,6 +381,7 @@ ResumedExperiment ExperimentStore::resume(const std::filesystem::path& directory
                            " where its job has " + specs[i].name());
     points.push_back(find_resume_point(layout, specs[i], job, notes));
   }
+  remove_leftover_temporaries(layout, specs, notes);
   std::vector<Run> runs;
   for (ResumePoint& point : points) {
     Run run = continue_from(layout, std::move(point), job, record.job_json, provenance, notes);

@@ -16,13 +16,13 @@
 #include <thread>
 
 #include "engine/core/random.hpp"
-#include "io/store/checkpoint.hpp"
-#include "io/store/experiment_file.hpp"
 #include "io/h5/checksum.hpp"
 #include "io/h5/file.hpp"
 #include "io/job/job_file.hpp"
-#include "io/store_testing.hpp"
+#include "io/store/checkpoint.hpp"
+#include "io/store/experiment_file.hpp"
 #include "io/store/trajectory_file.hpp"
+#include "io/store_testing.hpp"
 #include "jobs/store/experiment_store.hpp"
 
 namespace benthic {
@@ -507,6 +507,22 @@ TEST_F(Resume, ATrajectoryThatWasDueAndIsMissingIsRecordedAgain) {
   ASSERT_EQ(resumed.status, 0) << resumed.output;
   EXPECT_THAT(resumed.output, HasSubstr("trajectory " + trajectory.string() +
                                         " was due and missing; recorded again from"));
+  EXPECT_EQ(differences(reference_dir(), dir()), "");
+}
+
+// A kill while a file was being replaced leaves its temporary (NAME.tmp) beside it.
+TEST_F(Resume, TheTemporaryFilesAKillLeftBehindAreRemoved) {
+  fs::copy(reference_dir(), dir(), fs::copy_options::recursive);
+  const std::vector<fs::path> leftovers{dir() / "experiment.h5.tmp", dir() / "status.json.tmp",
+                                        dir() / "checkpoints" / "nm0-1" / "gen-00004.ckpt.h5.tmp",
+                                        dir() / "trajectories" / "nm0-1" / "gen-00003.h5.tmp"};
+  for (const fs::path& path : leftovers) std::ofstream(path) << "half";
+  const Outcome resumed = resume();
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  for (const fs::path& path : leftovers) {
+    EXPECT_FALSE(fs::exists(path)) << path;
+    EXPECT_THAT(resumed.output, HasSubstr("removed " + path.string()));
+  }
   EXPECT_EQ(differences(reference_dir(), dir()), "");
 }
 
