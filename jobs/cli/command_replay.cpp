@@ -30,6 +30,7 @@
 #include "jobs/cli/cli_checks.hpp"
 #include "jobs/cli/commands.hpp"
 #include "jobs/cli/descriptors_json.hpp"
+#include "jobs/cli/result_text.hpp"
 #include "jobs/cli/shipped_scripts.hpp"
 #include "jobs/farm/evaluator_factory.hpp"
 
@@ -67,12 +68,6 @@ Chosen choose_genome(const ReplayArguments& args) {
 std::string exact(double value) {
   char text[40];
   std::snprintf(text, sizeof text, "%.17g", value);
-  return text;
-}
-
-std::string fixed(double value, int decimals) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", decimals, value);
   return text;
 }
 
@@ -202,8 +197,7 @@ void print_text(std::ostream& out, const ReplayArguments& args, const Chosen& c,
   if (t.failed) out << "failed     " << t.failure << "\n";
   const Descriptors& d = t.descriptors;
   out << "max cells  " << t.max_cells << "\n"
-      << "Nm0        survival " << fixed(d.nm0[0], 4) << ", max cells " << d.nm0[1]
-      << ", lowest centre / 40 " << fixed(d.nm0[2], 3) << "\n"
+      << "Nm0        " << nm0_text(d) << "\n"
       << "Nm1        (cells, min y / 40) at t =";
   for (double time : job.world.descriptors.snapshot_times) out << " " << time;
   out << ":";

@@ -20,6 +20,7 @@
 #include "io/store/trajectory_file.hpp"
 #include "jobs/cli/commands.hpp"
 #include "jobs/cli/descriptors_json.hpp"
+#include "jobs/cli/result_text.hpp"
 #include "jobs/cli/seed_list.hpp"
 #include "jobs/store/trajectory_recording.hpp"
 
@@ -45,12 +46,6 @@ ResolvedJob resolve_world(const SimulateArguments& args) {
   overrides.insert(overrides.end(), args.overrides.begin(), args.overrides.end());
   if (!args.job.empty()) return load_job(args.job, overrides);
   return parse_job("", "command line", overrides);
-}
-
-std::string fixed(double value, int decimals) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", decimals, value);
-  return text;
 }
 
 // One image of Nm2 in a few numbers: how many pixels the organism covers, the largest pixel and
@@ -95,8 +90,7 @@ void print_text(std::ostream& out, const SimulateArguments& args, const JobParam
   if (r.failed) out << "failed     " << r.failure << "\n";
   out << "steps      " << r.steps << "\n"
       << "max cells  " << r.max_cells << "\n"
-      << "Nm0        survival " << fixed(d.nm0[0], 4) << ", max cells " << d.nm0[1]
-      << ", lowest centre / 40 " << fixed(d.nm0[2], 3) << "\n";
+      << "Nm0        " << nm0_text(d) << "\n";
   print_snapshots(out, job.world.descriptors, d);
   out << "wall time  " << fixed(r.wall_seconds, 3) << " s\n";
 }
