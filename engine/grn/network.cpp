@@ -15,11 +15,15 @@ namespace benthic {
 
 namespace {
 
-// Register tile of the batched product: kRowTile stacked weight rows times kCellTile cells (12
-// SSE2 accumulators). Of the tiles tried (4-16 rows x 1-8 cells) the fastest, and as fast as
-// Eigen's own GEMM on the same product (which would not sum in a fixed order).
+// Register tile of the batched product: kRowTile stacked weight rows times kCellTile cells (6 AVX
+// or 12 SSE2 accumulators). Of the tiles tried (4-16 rows x 1-8 cells) the fastest, and as fast
+// as Eigen's own GEMM on the same product (which would not sum in a fixed order). The cells left
+// over (all of them in an organism of one or two cells) go one at a time in blocks of up to
+// kColumnRows rows, which need the fewest instructions per cell: each weight is loaded once, into
+// its multiplication, and the loop over the regulators runs a quarter as often.
 constexpr int kRowTile = 8;
 constexpr int kCellTile = 3;
+constexpr int kColumnRows = 32;
 
 std::vector<Protein> proteins_in_row_order(const Genome& genome) {
   std::vector<Protein> all(genome.inputs);
@@ -40,24 +44,35 @@ Affinity affinity(const Protein& target, const Protein& regulator, const GrnPara
   return {p - std::abs(regulator.enh - target.id), p - std::abs(regulator.inh - target.id)};
 }
 
-// sums[c * stacked_rows + r] = sum over k of weights(r, k) * concentration k of cell c, for
-// kCells cells whose columns start column_stride apart. Each sum starts at 0 and adds k = 0, 1, ...
-// in order, exactly as a plain loop does: the tiling only chooses which sums run side by side
-// (the fixed-size Eigen vectors are element-wise products and sums, no reassociation).
-template <int kCells>
-void accumulate_tile(const double* weights, int stacked_rows, int regulators,
-                     const double* concentrations, Eigen::Index column_stride, double* sums) {
-  using RowTile = Eigen::Matrix<double, kRowTile, 1>;
-  for (int row0 = 0; row0 < stacked_rows; row0 += kRowTile) {
-    RowTile acc[kCells];
-    for (RowTile& a : acc) a.setZero();
-    for (int k = 0; k < regulators; ++k) {
-      const Eigen::Map<const RowTile> w(weights + static_cast<std::ptrdiff_t>(k) * stacked_rows +
-                                        row0);
-      for (int c = 0; c < kCells; ++c) acc[c] += w * concentrations[c * column_stride + k];
+// Four doubles side by side (GCC's vector extension): one AVX register in the x86-64-v3 clone, two
+// SSE2 registers in the baseline; element-wise operations, so the same bits either way. Aligned
+// as a double, so that it loads and stores any four consecutive doubles.
+using Lanes4 = double __attribute__((vector_size(4 * sizeof(double)), aligned(alignof(double))));
+
+// sums[c * stacked_rows + r] = sum over k of weights(r, k) * concentration k of cell c, for the
+// kRows rows from row0 and kCells cells whose columns start column_stride apart. Each sum starts at
+// 0 and adds k = 0, 1, ... in order, exactly as a plain loop does: the tiling only chooses which
+// sums run side by side (element-wise products and sums, no reassociation). Not Eigen's fixed-size
+// vectors, whose packet width the preprocessor chooses (SSE2 in both clones), and always inlined,
+// so that each clone of step_cells gets its own instruction set.
+template <int kCells, int kRows>
+[[gnu::always_inline]] inline void accumulate_block(const double* weights, int stacked_rows,
+                                                    int row0, int regulators,
+                                                    const double* concentrations,
+                                                    Eigen::Index column_stride, double* sums) {
+  constexpr int kGroups = kRows / 4;
+  Lanes4 acc[kCells][kGroups] = {};
+  for (int k = 0; k < regulators; ++k) {
+    const auto* w = reinterpret_cast<const Lanes4*>(
+        weights + static_cast<std::ptrdiff_t>(k) * stacked_rows + row0);
+    for (int c = 0; c < kCells; ++c) {
+      const double x = concentrations[c * column_stride + k];
+      for (int g = 0; g < kGroups; ++g) acc[c][g] += w[g] * x;
     }
-    for (int c = 0; c < kCells; ++c) Eigen::Map<RowTile>(sums + c * stacked_rows + row0) = acc[c];
   }
+  for (int c = 0; c < kCells; ++c)
+    for (int g = 0; g < kGroups; ++g)
+      reinterpret_cast<Lanes4*>(sums + c * stacked_rows + row0)[g] = acc[c][g];
 }
 
 }  // namespace
@@ -170,15 +185,25 @@ BENTHIC_CPU_DISPATCH void GrnNetwork::step_cells(Eigen::Ref<Eigen::MatrixXd> con
       update_targets(concentrations.data() + (first + c) * stride, cell_sums, cell_sums + targets);
     }
   };
+  const double* weights = weights_.data();
+  const int regulators = regulator_count();
   Eigen::Index first = 0;
   for (; first + kCellTile <= cells; first += kCellTile) {
-    accumulate_tile<kCellTile>(weights_.data(), stacked_rows_, regulator_count(),
-                               concentrations.data() + first * stride, stride, sums.data());
+    for (int row0 = 0; row0 < stacked_rows_; row0 += kRowTile)
+      accumulate_block<kCellTile, kRowTile>(weights, stacked_rows_, row0, regulators,
+                                            concentrations.data() + first * stride, stride,
+                                            sums.data());
     update_tile(first, kCellTile);
   }
   for (; first < cells; ++first) {
-    accumulate_tile<1>(weights_.data(), stacked_rows_, regulator_count(),
-                       concentrations.data() + first * stride, stride, sums.data());
+    const double* column = concentrations.data() + first * stride;
+    int row0 = 0;
+    for (; row0 + kColumnRows <= stacked_rows_; row0 += kColumnRows)
+      accumulate_block<1, kColumnRows>(weights, stacked_rows_, row0, regulators, column, stride,
+                                       sums.data());
+    for (; row0 < stacked_rows_; row0 += kRowTile)
+      accumulate_block<1, kRowTile>(weights, stacked_rows_, row0, regulators, column, stride,
+                                    sums.data());
     update_tile(first, 1);
   }
 }
