@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "engine/core/all_finite.hpp"
 #include "engine/core/compact.hpp"
 #include "engine/mechanics/numerical_error.hpp"
 #include "engine/world/grn_coupling.hpp"
@@ -17,7 +18,9 @@ bool starved(const CellBiology& bio, std::size_t i) {
 
 void check_concentrations(const WorldModel& model, const WorldState& state, std::size_t i) {
   const double* c = state.concentrations(i);
-  for (int p = 0; p < model.network.protein_count(); ++p)
+  const int proteins = model.network.protein_count();
+  if (all_finite({c, static_cast<std::size_t>(proteins)})) return;
+  for (int p = 0; p < proteins; ++p)
     if (!std::isfinite(c[p]))
       throw NumericalError("GRN concentration " + std::to_string(p) + " of cell " +
                            std::to_string(index_of(state.cells.id[i])) + " is not finite");
