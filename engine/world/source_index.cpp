@@ -61,6 +61,11 @@ void SourceIndex::place(std::span<const NutrientSource> sources, double near_rea
   // overlaps. A box beyond the grid is farther than near_reach from every source; clamping it
   // to the border buckets only adds sources.
   constexpr double kMargin = 0.01;
+  // Plain locals: the buckets are 64-bit integers, as the sizes are, so that writing them would
+  // otherwise make the compiler reload every size after every write.
+  std::uint64_t* const bucket = bucket_.data();
+  const std::size_t words = words_;
+  const std::int64_t nx = nx_;
   for (std::size_t k = 0; k < sources.size(); ++k) {
     const Vec3& p = sources[k].position;
     const std::int64_t x0 =
@@ -76,10 +81,11 @@ void SourceIndex::place(std::span<const NutrientSource> sources, double near_rea
       homeless_[k / 64] |= std::uint64_t{1} << (k % 64);
       continue;
     }
-    for (std::int64_t bz = z0; bz <= z1; ++bz)
-      for (std::int64_t bx = x0; bx <= x1; ++bx)
-        bucket_[static_cast<std::size_t>(bz * nx_ + bx) * words_ + k / 64] |= std::uint64_t{1}
-                                                                              << (k % 64);
+    const std::uint64_t bit = std::uint64_t{1} << (k % 64);
+    for (std::int64_t bz = z0; bz <= z1; ++bz) {
+      std::uint64_t* word = bucket + static_cast<std::size_t>(bz * nx + x0) * words + k / 64;
+      for (std::int64_t bx = x0; bx <= x1; ++bx, word += words) *word |= bit;
+    }
   }
 }
 
