@@ -135,8 +135,9 @@ Eigen::MatrixXd GrnNetwork::initial_concentrations(int cells) const {
   return initial_concentrations().replicate(1, cells);
 }
 
-void GrnNetwork::update_targets(double* concentrations, const double* enhancing,
-                                const double* inhibiting) const {
+void GrnNetwork::update_targets(double* __restrict concentrations,
+                                const double* __restrict enhancing,
+                                const double* __restrict inhibiting) const {
   double* targets = concentrations + inputs_;
   const int count = target_count();
   double sum = 0.0;

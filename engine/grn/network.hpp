@@ -72,9 +72,10 @@ class GrnNetwork {
   void step_cells(Eigen::Ref<Eigen::MatrixXd> concentrations) const;
 
  private:
-  // c_j update and normalisation of one cell, from its g (T values) and h (T values).
-  void update_targets(double* concentrations, const double* enhancing,
-                      const double* inhibiting) const;
+  // c_j update and normalisation of one cell, from its g (T values) and h (T values), which never
+  // overlap its concentrations (restrict: the compiler then tests no overlap at run time).
+  void update_targets(double* __restrict concentrations, const double* __restrict enhancing,
+                      const double* __restrict inhibiting) const;
 
   int inputs_ = 0;
   int regulatory_ = 0;
