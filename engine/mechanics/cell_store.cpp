@@ -32,14 +32,6 @@ std::size_t CellStore::add(CellId cell_id, const Vec3& at, double relative_vol,
   return size() - 1;
 }
 
-void CellStore::set_relative_volume(std::size_t i, double v, const WorldParams& params) {
-  relative_volume[i] = v;
-  rest_radius[i] = params.simulation.base_radius * std::cbrt(v);
-  mass[i] = params.mechanics.mass_per_volume * v;
-  radius[i] =
-      std::clamp(radius[i], rest_radius[i], params.mechanics.max_radius_factor * rest_radius[i]);
-}
-
 void CellStore::compact(const std::vector<std::uint8_t>& keep) {
   for_each_array([&](auto& values) { benthic::compact(values, keep); });
 }

@@ -3,6 +3,8 @@
 // is compacted with the same keep mask.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <numbers>
 #include <vector>
@@ -59,6 +61,15 @@ inline double sphere_volume(double r) {
 }
 inline double sphere_area(double r) {
   return 4.0 * std::numbers::pi * r * r;
+}
+
+// Defined here, inline: a growing cell calls it at every step.
+inline void CellStore::set_relative_volume(std::size_t i, double v, const WorldParams& params) {
+  relative_volume[i] = v;
+  rest_radius[i] = params.simulation.base_radius * std::cbrt(v);
+  mass[i] = params.mechanics.mass_per_volume * v;
+  radius[i] =
+      std::clamp(radius[i], rest_radius[i], params.mechanics.max_radius_factor * rest_radius[i]);
 }
 
 }  // namespace benthic

@@ -36,11 +36,6 @@ CellNoise CellNoise::daughter(const NoiseOrigin& origin, CellId id, const Vec3& 
   return noise;
 }
 
-double CellNoise::growth(double mean, double sd) {
-  if (keying_ == NoiseKeying::genome) return stream_.normal(mean, sd);
-  return growth_normal_(generator_, mean, sd);
-}
-
 Vec3 CellNoise::random_unit(DrawOrder order) {
   for (;;) {
     Vec3 v;

@@ -66,4 +66,10 @@ static_assert(sizeof(CellNoise) ==
                   8 + sizeof(RandomStream) + sizeof(std::mt19937) + sizeof(PolarNormal<double>),
               "CellNoise must have no padding");
 
+// Defined here, inline: a growing cell draws it at every step.
+inline double CellNoise::growth(double mean, double sd) {
+  if (keying_ == NoiseKeying::genome) return stream_.normal(mean, sd);
+  return growth_normal_(generator_, mean, sd);
+}
+
 }  // namespace benthic

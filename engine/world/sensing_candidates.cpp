@@ -21,16 +21,6 @@ void SensingCandidates::sources_moved(std::span<const NutrientSource> sources,
   kept_valid_ = false;
 }
 
-void SensingCandidates::reach_changed(std::uint32_t i, const Reach& reach) {
-  index_.set_reach(i, reach.reach_sq[i]);
-  // A source outside the kept candidates that now reaches their box makes them stale (one
-  // inside them stays a candidate whatever its reach: the sums test every candidate exactly).
-  if (kept_valid_ && !kept_mark_[i] &&
-      !(box_distance_sq(kept_lo_, kept_hi_, reach.x[i], reach.y[i], reach.z[i]) >
-        reach.reach_sq[i]))
-    kept_valid_ = false;
-}
-
 void SensingCandidates::collect(const Vec3& lo, const Vec3& hi, const Reach& reach,
                                 std::vector<std::uint32_t>& out) {
   out.clear();

@@ -108,4 +108,16 @@ void SensingCandidates::for_each_group(std::span<const Vec3> positions, double s
   }
 }
 
+// Defined here, inline: the nutrient field calls it for every source absorption drained, every
+// step.
+inline void SensingCandidates::reach_changed(std::uint32_t i, const Reach& reach) {
+  index_.set_reach(i, reach.reach_sq[i]);
+  // A source outside the kept candidates that now reaches their box makes them stale (one
+  // inside them stays a candidate whatever its reach: the sums test every candidate exactly).
+  if (kept_valid_ && !kept_mark_[i] &&
+      !(box_distance_sq(kept_lo_, kept_hi_, reach.x[i], reach.y[i], reach.z[i]) >
+        reach.reach_sq[i]))
+    kept_valid_ = false;
+}
+
 }  // namespace benthic
