@@ -172,6 +172,15 @@ def band(ax, low, high, **style):
                     **style)
 
 
+def runs_and_quartiles(ax, curves, colour, line_style, label):
+    """One curve per run (thin), the band between the quartiles, the median (thick, labelled)."""
+    for curve in curves:
+        steps(ax, curve, color=colour, lw=0.5, alpha=0.4)
+    q1, median, q3 = np.percentile(curves, [25, 50, 75], axis=0)
+    band(ax, q1, q3, color=colour, alpha=0.2)
+    steps(ax, median, color=colour, lw=1.6, ls=line_style, label=label)
+
+
 def survival_figure(groups, colours, prefix):
     fig, ax = plt.subplots(figsize=(COLUMN_WIDTH, 2.5))
     longest = 1
@@ -182,12 +191,8 @@ def survival_figure(groups, colours, prefix):
             continue
         longest = max(longest, length)
         curves = np.array([r["best"][:length] for r in runs])
-        for curve in curves:
-            steps(ax, curve, color=colour, lw=0.5, alpha=0.4)
-        q1, median, q3 = np.percentile(curves, [25, 50, 75], axis=0)
-        band(ax, q1, q3, color=colour, alpha=0.2)
-        steps(ax, median, color=colour, lw=1.6, ls=LINE_STYLES[i % len(LINE_STYLES)],
-              label=f"{group['label']} (n={len(runs)})")
+        runs_and_quartiles(ax, curves, colour, LINE_STYLES[i % len(LINE_STYLES)],
+                           f"{group['label']} (n={len(runs)})")
     integer_generations(ax, longest)
     ax.set_ylabel(SURVIVAL_LABEL)
     ax.legend(frameon=False, loc="best")
@@ -266,12 +271,8 @@ def archive_figure(groups, colours, prefix):
         length = min(len(r["archive_size"]) for r in runs)
         longest = max(longest, length)
         sizes = np.array([r["archive_size"][:length] for r in runs])
-        for size in sizes:
-            steps(ax, size, color=colour, lw=0.5, alpha=0.4)
-        q1, median, q3 = np.percentile(sizes, [25, 50, 75], axis=0)
-        band(ax, q1, q3, color=colour, alpha=0.2)
-        steps(ax, median, color=colour, lw=1.6, ls=LINE_STYLES[i % len(LINE_STYLES)],
-              label=f"{group['label']} (n={len(runs)})")
+        runs_and_quartiles(ax, sizes, colour, LINE_STYLES[i % len(LINE_STYLES)],
+                           f"{group['label']} (n={len(runs)})")
     integer_generations(ax, longest)
     ax.yaxis.set_major_locator(MaxNLocator(integer=True))
     ax.set_ylabel("novelty archive size (entries)")
