@@ -55,12 +55,14 @@ void ContactSearch::rebuild_candidates(const CellStore& cells) {
   ++rebuilds_;
   const double max_radius = *std::max_element(cells.radius.begin(), cells.radius.end());
   grid_.rebuild(cells.position, 2.0 * max_radius + kSkin);
-  candidates_.clear();
+  added_.clear();
   grid_.for_each_nearby_pair([&](std::uint32_t i, std::uint32_t j) {
     const double reach = cells.radius[i] + cells.radius[j] + kSkin;
     if ((cells.position[j] - cells.position[i]).squaredNorm() < reach * reach)
-      candidates_.emplace_back(i, j);
+      added_.emplace_back(i, j);
   });
+  row_offset_.assign(1, 0);  // no old rows
+  merge_rows(cells.size());
   reference_id_.assign(cells.id.begin(), cells.id.end());
   reference_position_.assign(cells.position.begin(), cells.position.end());
   reference_radius_.assign(cells.radius.begin(), cells.radius.end());
@@ -68,36 +70,39 @@ void ContactSearch::rebuild_candidates(const CellStore& cells) {
 
 void ContactSearch::refresh_stale_cells(const CellStore& cells) {
   const std::size_t n = cells.size();
-  // Candidates of stale cells are found again: drop their old ones first.
-  std::erase_if(candidates_,
-                [&](const auto& pair) { return stale_[pair.first] || stale_[pair.second]; });
-  // A grid of the current positions whose buckets exceed the largest reach tested below, with
-  // room for rounding, so that every partner within reach lies in the adjacent buckets. An
-  // up-to-date partner's R + slack is max(R, rho) + movement, and it moved at most kSkin / 2.
-  const double max_radius = *std::max_element(cells.radius.begin(), cells.radius.end());
-  const double max_reference =
-      *std::max_element(reference_radius_.begin(), reference_radius_.end());
-  grid_.rebuild(cells.position,
-                (max_radius + std::max(max_radius, max_reference) + 1.5 * kSkin) * 1.01 + 1.0);
+  // Candidates of stale cells are found again: merge_rows drops their old ones.
+  added_.clear();
   // Plain pointers, so that the appends do not make the compiler reload them (as above).
   const Vec3* const position = cells.position.data();
   const double* const radius = cells.radius.data();
   const std::uint8_t* const stale = stale_.data();
   const double* const slack = slack_.data();
+  // Both references are reset to now for a stale pair; an up-to-date partner keeps its own
+  // reference, so the margin covers its slack since.
+  const auto margin_of = [&](std::uint32_t j) { return stale[j] ? kSkin : kSkin + slack[j]; };
+  // Every partner's share of a reach tested below is at most the largest R_j + margin_j, so
+  // cell i's partners lie within R_i + that (with room for rounding): a cell of the usual size
+  // searches a box fitted to its own reach, not to the largest cell's.
+  double partner_share = 0;
+  for (std::uint32_t j = 0; j < n; ++j)
+    partner_share = std::max(partner_share, radius[j] + margin_of(j));
+  const auto search_reach = [&](double radius_i) {
+    return (radius_i + partner_share) * 1.01 + 1.0;
+  };
+  const double max_radius = *std::max_element(cells.radius.begin(), cells.radius.end());
+  grid_.rebuild(cells.position, search_reach(max_radius) / kBucketsPerReach);
   for (std::uint32_t i = 0; i < n; ++i) {
     if (!stale[i]) continue;
     const Vec3 position_i = position[i];
     const double radius_i = radius[i];
-    grid_.for_each_near(position_i, [&](std::uint32_t j) {
+    grid_.for_each_within(position_i, search_reach(radius_i), [&](std::uint32_t j) {
       if (j == i || (stale[j] && j < i)) return;  // a stale pair is added once, by its lower cell
-      // Both references are reset to now for a stale pair; an up-to-date partner keeps its own
-      // reference, so the margin covers its slack since.
-      const double margin = stale[j] ? kSkin : kSkin + slack[j];
-      const double reach = radius_i + radius[j] + margin;
+      const double reach = radius_i + radius[j] + margin_of(j);
       if ((position[j] - position_i).squaredNorm() < reach * reach)
-        candidates_.emplace_back(std::min(i, j), std::max(i, j));
+        added_.emplace_back(std::min(i, j), std::max(i, j));
     });
   }
+  merge_rows(n);
   reference_id_.resize(n);
   reference_position_.resize(n);
   reference_radius_.resize(n);
@@ -113,33 +118,68 @@ void ContactSearch::remove_cells(const std::vector<std::uint8_t>& keep) {
   const std::size_t referenced = reference_id_.size();  // the cells of the last search
   if (referenced == 0 || keep.size() < referenced) {
     reference_id_.clear();  // not the cells of the last search: the next one rebuilds
-    candidates_.clear();
+    row_offset_.assign(1, 0);
+    row_partner_.clear();
     return;
   }
   constexpr std::uint32_t kGone = UINT32_MAX;
   new_index_.resize(referenced);
   std::uint32_t next = 0;
   for (std::size_t i = 0; i < referenced; ++i) new_index_[i] = keep[i] ? next++ : kGone;
-  // The renumbering keeps order, so pairs stay (lower, higher); their order in the list does
-  // not matter (new contacts are sorted).
-  std::size_t out = 0;
-  for (const auto& [i, j] : candidates_) {
-    if (new_index_[i] == kGone || new_index_[j] == kGone) continue;
-    candidates_[out++] = {new_index_[i], new_index_[j]};
+  // The renumbering keeps order, so a row's partners stay above its cell, and rows and
+  // partners only move down: the rows are renumbered in place.
+  const std::size_t rows = row_offset_.size() - 1;  // == referenced
+  std::uint32_t out = 0, kept_rows = 0, first = row_offset_[0];
+  for (std::size_t i = 0; i < rows; ++i) {
+    const std::uint32_t last = row_offset_[i + 1];
+    if (new_index_[i] != kGone) {
+      row_offset_[kept_rows++] = out;
+      for (std::uint32_t q = first; q < last; ++q) {
+        const std::uint32_t j = new_index_[row_partner_[q]];
+        row_partner_[out] = j;
+        out += j != kGone;
+      }
+    }
+    first = last;
   }
-  candidates_.resize(out);
+  row_offset_[kept_rows] = out;
+  row_offset_.resize(kept_rows + 1);
+  row_partner_.resize(out);
   compact(reference_id_, keep);
   compact(reference_position_, keep);
   compact(reference_radius_, keep);
 }
 
-void ContactSearch::group_candidates_by_lower_cell(std::size_t n) {
-  row_offset_.assign(n + 1, 0);
-  for (const auto& pair : candidates_) ++row_offset_[pair.first + 1];
-  for (std::size_t i = 0; i < n; ++i) row_offset_[i + 1] += row_offset_[i];
-  row_partner_.resize(candidates_.size());
-  row_fill_.assign(row_offset_.begin(), row_offset_.end() - 1);
-  for (const auto& [i, j] : candidates_) row_partner_[row_fill_[i]++] = j;
+void ContactSearch::merge_rows(std::size_t n) {
+  // The added pairs as rows of their own, by counting sort.
+  added_offset_.assign(n + 1, 0);
+  for (const auto& pair : added_) ++added_offset_[pair.first + 1];
+  for (std::size_t i = 0; i < n; ++i) added_offset_[i + 1] += added_offset_[i];
+  added_partner_.resize(added_.size());
+  row_fill_.assign(added_offset_.begin(), added_offset_.end() - 1);
+  for (const auto& [i, j] : added_) added_partner_[row_fill_[i]++] = j;
+  // Row by row: the old row without its stale pairs, then the added ones.
+  const std::size_t old_rows = row_offset_.size() - 1;
+  const std::uint8_t* const stale = stale_.data();
+  next_offset_.resize(n + 1);
+  next_partner_.resize(row_partner_.size() + added_.size());
+  std::uint32_t out = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    next_offset_[i] = out;
+    if (i < old_rows && !stale[i]) {
+      for (std::uint32_t q = row_offset_[i]; q < row_offset_[i + 1]; ++q) {
+        const std::uint32_t j = row_partner_[q];
+        next_partner_[out] = j;
+        out += !stale[j];
+      }
+    }
+    for (std::uint32_t q = added_offset_[i]; q < added_offset_[i + 1]; ++q)
+      next_partner_[out++] = added_partner_[q];
+  }
+  next_offset_[n] = out;
+  next_partner_.resize(out);
+  row_offset_.swap(next_offset_);
+  row_partner_.swap(next_partner_);
 }
 
 void ContactSearch::find_new_contacts(const CellStore& cells, std::vector<Contact>& contacts,
@@ -175,7 +215,6 @@ void ContactSearch::find_new_contacts(const CellStore& cells, std::vector<Contac
 
   adjacency_.rebuild(contacts, n);
   adjacency_contacts_ = contacts.size();
-  group_candidates_by_lower_cell(n);
   const double tolerance = params.mechanics.contact_tolerance;
   found_.clear();
   // Cell by cell: its partners are marked once, so that "already in contact" is one load per

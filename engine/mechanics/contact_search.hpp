@@ -76,20 +76,26 @@ class ContactSearch {
  private:
   static constexpr double kSkin =
       12.0;  // world units; a speed knob only, results do not depend on it
+  // Buckets per reach of the stale cells' grid: a speed knob only, as kSkin.
+  static constexpr double kBucketsPerReach = 2.0;
 
   // Distance cell i moved since its reference.
   double movement(const CellStore& cells, std::size_t i) const;
   void rebuild_candidates(const CellStore& cells);
   void refresh_stale_cells(const CellStore& cells);
-  // The candidate pairs as rows: the higher cells of cell i's pairs are
-  // row_partner_[row_offset_[i], row_offset_[i + 1]).
-  void group_candidates_by_lower_cell(std::size_t n);
+  // The rows with the stale cells' pairs dropped and the pairs of added_ (lower, higher) put
+  // in, for n cells (the cells beyond the old rows have only added pairs).
+  void merge_rows(std::size_t n);
   // The contact planes of cell i, gathered from the contacts on first use in a search.
   std::span<const MembranePlane> planes_of(std::uint32_t i, const std::vector<Contact>& contacts);
 
   UniformGrid grid_;
   ContactAdjacency adjacency_;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> candidates_;
+  // The candidate pairs, kept as rows from search to search (only the stale cells' change):
+  // the higher cells of cell i's pairs are row_partner_[row_offset_[i], row_offset_[i + 1]).
+  std::vector<std::uint32_t> row_offset_{0}, row_partner_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> added_;  // pairs found by this search
+  std::vector<std::uint32_t> added_offset_, added_partner_, row_fill_, next_offset_, next_partner_;
   std::vector<CellId> reference_id_;
   std::vector<Vec3> reference_position_;
   std::vector<double> reference_radius_;
@@ -98,7 +104,6 @@ class ContactSearch {
   // a stale partner's margin must cover.
   std::vector<double> slack_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> found_;
-  std::vector<std::uint32_t> row_offset_, row_partner_, row_fill_;
   std::vector<std::uint32_t> partner_mark_;    // partner_mark_[j] == i: j is in contact with i
   std::vector<MembranePlane> planes_;          // per adjacency entry, valid where gathered
   std::vector<std::uint8_t> planes_gathered_;  // per cell

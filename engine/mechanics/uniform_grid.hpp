@@ -23,10 +23,11 @@ class UniformGrid {
   template <class F>
   void for_each_nearby_pair(F&& visit) const;
 
-  // Calls visit(j) for every cell j in the bucket of `p` and the 26 around it (p itself
-  // included when it is a cell's position): every cell closer to p than the bucket size.
+  // Calls visit(j) for every cell j in the buckets that lie within `reach` of `p` along every
+  // axis (p itself included when it is a cell's position): every cell closer to p than reach.
+  // Buckets smaller than reach make that box tighter than the 27 buckets around p.
   template <class F>
-  void for_each_near(const Vec3& p, F&& visit) const;
+  void for_each_within(const Vec3& p, double reach, F&& visit) const;
 
  private:
   std::array<std::int64_t, 3> coordinates_of(const Vec3& p) const;
@@ -83,20 +84,21 @@ void UniformGrid::for_each_nearby_pair(F&& visit) const {
 }
 
 template <class F>
-void UniformGrid::for_each_near(const Vec3& p, F&& visit) const {
-  const std::array<std::int64_t, 3> c = coordinates_of(p);
-  const std::int64_t nx = dims_[0], ny = dims_[1], nz = dims_[2];
+void UniformGrid::for_each_within(const Vec3& p, double reach, F&& visit) const {
+  // Rounding is monotonic: a cell within reach along an axis has a coordinate between those of
+  // p - reach and p + reach.
+  const std::array<std::int64_t, 3> lo = coordinates_of(p - Vec3::Constant(reach));
+  const std::array<std::int64_t, 3> hi = coordinates_of(p + Vec3::Constant(reach));
+  const std::int64_t nx = dims_[0], ny = dims_[1];
   // Plain pointers: whatever visit writes, the compiler then need not reload them.
   const std::uint32_t* const start = start_.data();
   const std::uint32_t* const sorted = sorted_.data();
-  for (std::int64_t z = std::max<std::int64_t>(c[2] - 1, 0); z <= std::min(c[2] + 1, nz - 1); ++z)
-    for (std::int64_t y = std::max<std::int64_t>(c[1] - 1, 0); y <= std::min(c[1] + 1, ny - 1);
-         ++y) {
-      // The three buckets along x are consecutive in sorted_.
+  for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
+    for (std::int64_t y = lo[1]; y <= hi[1]; ++y) {
+      // The buckets along x are consecutive in sorted_.
       const std::int64_t row = (z * ny + y) * nx;
-      const std::int64_t x0 = std::max<std::int64_t>(c[0] - 1, 0);
-      const std::int64_t x1 = std::min(c[0] + 1, nx - 1);
-      for (std::uint32_t q = start[row + x0], e = start[row + x1 + 1]; q < e; ++q) visit(sorted[q]);
+      for (std::uint32_t q = start[row + lo[0]], e = start[row + hi[0] + 1]; q < e; ++q)
+        visit(sorted[q]);
     }
 }
 
