@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engine/world/nutrient_sources.hpp"
-
 namespace benthic {
 
 SensingCandidates::SensingCandidates(double reach) : near_reach_(kNearReach * reach) {}

@@ -6,6 +6,7 @@
 // it does changes a result: it only decides which sources are worth summing.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <utility>

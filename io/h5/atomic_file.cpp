@@ -28,10 +28,18 @@ void sync_path(const std::filesystem::path& path, int flags) {
 
 }  // namespace
 
+namespace {
+constexpr const char* kTemporarySuffix = ".tmp";
+}  // namespace
+
 std::filesystem::path temporary_path(const std::filesystem::path& target) {
   std::filesystem::path temporary = target;
-  temporary += ".tmp";
+  temporary += kTemporarySuffix;
   return temporary;
+}
+
+bool is_temporary_path(const std::filesystem::path& path) {
+  return path.extension() == kTemporarySuffix;
 }
 
 void commit_file(const std::filesystem::path& temporary, const std::filesystem::path& target,

@@ -18,6 +18,8 @@ enum class Durability {
 
 // The temporary name `target` is written under: "NAME.tmp" in the same directory.
 std::filesystem::path temporary_path(const std::filesystem::path& target);
+// Whether `path` is such a temporary name (what a kill during a write leaves behind).
+bool is_temporary_path(const std::filesystem::path& path);
 
 // Makes the closed file `temporary` the file `target`.
 void commit_file(const std::filesystem::path& temporary, const std::filesystem::path& target,

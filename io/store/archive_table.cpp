@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "io/h5/store_error.hpp"
+#include "io/store/column_checks.hpp"
 
 namespace benthic::h5 {
 
@@ -40,15 +40,8 @@ ArchiveTable ArchiveTable::open(const Group& parent) {
 }
 
 void ArchiveTable::check_columns(std::size_t rows) const {
-  for (const char* name : {"descriptor", "genome", "generation"}) {
-    if (!group_.contains(name))
-      throw StoreError(group_.file(), group_.member_path(name), "missing: the file is damaged");
-    const std::size_t stored = group_.open_dataset(name).rows();
-    if (stored < rows)
-      throw StoreError(group_.file(), group_.member_path(name),
-                       "holds " + std::to_string(stored) + " rows where the statistics count " +
-                           std::to_string(rows) + " archive entries: the file is damaged");
-  }
+  for (const char* name : {"descriptor", "genome", "generation"})
+    require_column_rows(group_, name, rows, "archive entries");
 }
 
 std::size_t ArchiveTable::rows() const {

@@ -4,6 +4,7 @@
 
 #include "io/h5/attribute.hpp"
 #include "io/h5/store_error.hpp"
+#include "io/store/column_checks.hpp"
 
 namespace benthic::h5 {
 namespace {
@@ -177,14 +178,10 @@ void PopulationTable::check_columns(std::size_t rows) const {
   Columns{}.emit([&](const char* group_name, const char* name, const auto&, std::size_t) {
     const bool individual = std::string_view(group_name) == kIndividuals;
     const Group& group = individual ? individuals_ : proteins_;
-    if (!group.contains(name))
-      throw StoreError(group.file(), group.member_path(name), "missing: the file is damaged");
-    if (!individual) return;
-    const std::size_t stored = group.open_dataset(name).rows();
-    if (stored < rows)
-      throw StoreError(group.file(), group.member_path(name),
-                       "holds " + std::to_string(stored) + " rows where the statistics count " +
-                           std::to_string(rows) + " individuals: the file is damaged");
+    if (individual)
+      require_column_rows(group, name, rows, "individuals");
+    else
+      require_column(group, name);
   });
 }
 

@@ -129,7 +129,7 @@ void remove_leftover_temporaries(const ExperimentLayout& layout, const std::vect
     std::error_code error;
     for (const auto& entry : std::filesystem::directory_iterator(directory, error)) {
       const std::filesystem::path& path = entry.path();
-      if (!entry.is_regular_file() || path.extension() != ".tmp") continue;
+      if (!entry.is_regular_file() || !h5::is_temporary_path(path)) continue;
       std::filesystem::remove(path);
       notes.push_back("removed " + path.string() + ", a file a kill left half-written");
     }
