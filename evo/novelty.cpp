@@ -58,8 +58,10 @@ std::size_t common_dimension(const NoveltyArchive& archive,
 }  // namespace
 
 ArchiveEntry NoveltyArchive::entry(std::size_t index) const {
-  return {std::span<const double>(descriptors_.data() + index * dimension_, dimension_),
-          genomes_.at(index), generations_.at(index)};
+  const GenomeId genome = genomes_.at(index);  // the bounds check, before the block is touched
+  const double* row =
+      blocks_[index / kArchiveBlockEntries].data() + (index % kArchiveBlockEntries) * dimension_;
+  return {std::span<const double>(row, dimension_), genome, generations_[index]};
 }
 
 void NoveltyArchive::add(std::span<const double> descriptor, GenomeId genome, int generation) {
@@ -68,7 +70,11 @@ void NoveltyArchive::add(std::span<const double> descriptor, GenomeId genome, in
     throw std::invalid_argument("novelty archive: descriptor of dimension " +
                                 std::to_string(descriptor.size()) + " in an archive of dimension " +
                                 std::to_string(dimension_));
-  descriptors_.insert(descriptors_.end(), descriptor.begin(), descriptor.end());
+  if (size() % kArchiveBlockEntries == 0) {
+    blocks_.emplace_back();
+    blocks_.back().reserve(kArchiveBlockEntries * dimension_);
+  }
+  blocks_.back().insert(blocks_.back().end(), descriptor.begin(), descriptor.end());
   genomes_.push_back(genome);
   generations_.push_back(generation);
 }

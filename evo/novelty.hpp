@@ -8,7 +8,10 @@
 // (evo/descriptor_distance.hpp): the same bits as computing every distance in full, at a
 // fraction of the cost once the archive holds neighbours near every member. The population is
 // scored in blocks so that the archive is streamed from memory once per block rather than once
-// per individual. The archive holds A·D doubles (160 MB at A = 10⁴, D = 2000).
+// per individual. The archive holds A·D doubles (160 MB at A = 10⁴, D = 2000), in blocks of
+// kArchiveBlockEntries entries reserved whole: it never holds more than one block of slack and
+// never reallocates, so the master's memory is the archive's size (jobs/plan/cost_model.cpp),
+// not twice it as a doubling vector would make it.
 #pragma once
 
 #include <cstddef>
@@ -21,7 +24,9 @@
 
 namespace benthic {
 
-// One archived behaviour; `descriptor` views the archive's storage (valid until the next add).
+inline constexpr std::size_t kArchiveBlockEntries = 64;
+
+// One archived behaviour; `descriptor` views the archive's storage (valid as long as the archive).
 struct ArchiveEntry {
   std::span<const double> descriptor;
   GenomeId genome = kNoGenome;
@@ -35,13 +40,17 @@ class NoveltyArchive {
   // The descriptors' dimension, set by the first entry (0 while the archive is empty).
   std::size_t dimension() const { return dimension_; }
   ArchiveEntry entry(std::size_t index) const;
+  // The doubles of storage the descriptors hold: size() * dimension() and at most one block more.
+  std::size_t reserved_values() const { return blocks_.size() * kArchiveBlockEntries * dimension_; }
   // Appends an entry (also how a checkpoint is restored). Throws std::invalid_argument when the
   // descriptor's dimension differs from the archive's.
   void add(std::span<const double> descriptor, GenomeId genome, int generation);
 
  private:
   std::size_t dimension_ = 0;
-  std::vector<double> descriptors_;  // one row of `dimension_` values per entry, contiguous
+  // Entry i is row i % kArchiveBlockEntries of block i / kArchiveBlockEntries, `dimension_`
+  // values each.
+  std::vector<std::vector<double>> blocks_;
   std::vector<GenomeId> genomes_;
   std::vector<int> generations_;
 };

@@ -1,5 +1,6 @@
 #include "io/store/archive_table.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include "io/store/column_checks.hpp"
@@ -19,7 +20,8 @@ void ArchiveTable::write(const Group& parent, const NoveltyArchive& archive,
   if (!archive.empty() && archive.dimension() != dimension)
     parent.reject("cannot store an archive of dimension " + std::to_string(archive.dimension()) +
                   " as " + std::to_string(dimension));
-  std::vector<double> descriptors;
+  std::vector<double> descriptors;  // one copy, reserved whole: the archive may be large
+  descriptors.reserve(archive.size() * dimension);
   std::vector<std::uint64_t> genomes;
   std::vector<std::int32_t> generations;
   for (std::size_t i = 0; i < archive.size(); ++i) {
@@ -62,6 +64,7 @@ void ArchiveTable::append_new(const NoveltyArchive& archive) {
     group_.reject("cannot store descriptors of " + std::to_string(archive.dimension()) +
                   " values in a table of " + std::to_string(dimension()));
   std::vector<double> descriptors;
+  descriptors.reserve((archive.size() - stored) * archive.dimension());
   std::vector<std::uint64_t> genomes;
   std::vector<std::int32_t> generations;
   for (std::size_t i = stored; i < archive.size(); ++i) {
@@ -79,13 +82,17 @@ void ArchiveTable::append_new(const NoveltyArchive& archive) {
 NoveltyArchive ArchiveTable::read(std::size_t count) const {
   const Dataset descriptor_column = group_.open_dataset("descriptor");
   const std::size_t width = descriptor_column.row_width();
-  const auto descriptors = descriptor_column.read_rows<double>(0, count);
   const auto genomes = group_.open_dataset("genome").read_rows<std::uint64_t>(0, count);
   const auto generations = group_.open_dataset("generation").read_rows<std::int32_t>(0, count);
   NoveltyArchive archive;
-  for (std::size_t i = 0; i < count; ++i)
-    archive.add(std::span<const double>(descriptors).subspan(i * width, width),
-                GenomeId{genomes[i]}, generations[i]);
+  // A block of the archive's storage at a time: reading holds the archive once, not twice.
+  for (std::size_t first = 0; first < count; first += kArchiveBlockEntries) {
+    const std::size_t rows = std::min(kArchiveBlockEntries, count - first);
+    const auto descriptors = descriptor_column.read_rows<double>(first, rows);
+    for (std::size_t i = 0; i < rows; ++i)
+      archive.add(std::span<const double>(descriptors).subspan(i * width, width),
+                  GenomeId{genomes[first + i]}, generations[first + i]);
+  }
   return archive;
 }
 

@@ -4,12 +4,12 @@
 #include <cstdio>
 #include <regex>
 
-#include "io/store/archive_table.hpp"
 #include "io/h5/atomic_file.hpp"
 #include "io/h5/attribute.hpp"
 #include "io/h5/checksum.hpp"
 #include "io/h5/file.hpp"
 #include "io/h5/isolation.hpp"
+#include "io/store/archive_table.hpp"
 #include "io/store/population_table.hpp"
 #include "io/store/run_identity.hpp"
 
@@ -31,7 +31,7 @@ std::filesystem::path checkpoint_path(const std::filesystem::path& directory, in
   return directory / name;
 }
 
-void write_checkpoint(const std::filesystem::path& path, const Checkpoint& checkpoint) {
+void write_checkpoint(const std::filesystem::path& path, const CheckpointContent& checkpoint) {
   const std::filesystem::path temporary = h5::temporary_path(path);
   {
     // Every byte of a checkpoint is covered by a checksum: HDF5's own (metadata), or the
@@ -103,7 +103,7 @@ std::vector<CheckpointFile> list_checkpoints(const std::filesystem::path& direct
   return found;
 }
 
-void save_checkpoint(const std::filesystem::path& directory, const Checkpoint& checkpoint,
+void save_checkpoint(const std::filesystem::path& directory, const CheckpointContent& checkpoint,
                      int kept) {
   std::filesystem::create_directories(directory);
   write_checkpoint(checkpoint_path(directory, checkpoint.state.generation), checkpoint);

@@ -28,19 +28,32 @@ namespace benthic {
 inline constexpr const char* kCheckpointSchema = "benthic-checkpoint";
 inline constexpr int kCheckpointFormatVersion = 1;
 
+// What a checkpoint is written from: the run's own state, by reference, so that saving one
+// copies neither the population nor the archive (an Nm2 archive is 2,000 doubles an entry).
+struct CheckpointContent {
+  const RunSpec& spec;
+  const RunState& state;
+  const std::string& job_json;
+  std::size_t descriptor_dimension;
+  const std::string& program_version;
+};
+
 struct Checkpoint {
   RunSpec spec;
   RunState state;
   std::string job_json;                  // the job the run was made with (job_to_json)
   std::size_t descriptor_dimension = 0;  // values of every descriptor of the run
   std::string program_version;
+  CheckpointContent content() const {
+    return {spec, state, job_json, descriptor_dimension, program_version};
+  }
 };
 
 // `directory`/gen-NNNNN.ckpt.h5.
 std::filesystem::path checkpoint_path(const std::filesystem::path& directory, int generation);
 
 // Writes `checkpoint` to `path` crash-safely (see above).
-void write_checkpoint(const std::filesystem::path& path, const Checkpoint& checkpoint);
+void write_checkpoint(const std::filesystem::path& path, const CheckpointContent& checkpoint);
 
 // Reads a checkpoint, verifying its schema, format version and checksum. StoreError naming the
 // file and what is wrong when it is missing, truncated, damaged, or not a checkpoint.
@@ -55,7 +68,7 @@ std::vector<CheckpointFile> list_checkpoints(const std::filesystem::path& direct
 
 // Writes the checkpoint of `checkpoint.state.generation` into `directory` (created if needed),
 // then removes the oldest checkpoints beyond the newest `kept`.
-void save_checkpoint(const std::filesystem::path& directory, const Checkpoint& checkpoint,
+void save_checkpoint(const std::filesystem::path& directory, const CheckpointContent& checkpoint,
                      int kept);
 // Removes all but the newest `kept` checkpoints of a run (at least one stays). A kill between a
 // checkpoint's rename and this pruning leaves one too many; resume prunes again.

@@ -209,6 +209,23 @@ TEST(NoveltyArchive, StoresEntriesInOrderWithTheirGenomeAndGeneration) {
   EXPECT_EQ(second.generation, 4);
 }
 
+TEST(NoveltyArchive, GrowsByBlocksThatNeverMoveSoItsMemoryIsItsSize) {
+  NoveltyArchive archive;
+  const std::size_t dimension = 2000;  // Nm2's
+  std::vector<double> descriptor(dimension);
+  archive.add(descriptor, GenomeId{1}, 0);
+  const double* first = archive.entry(0).descriptor.data();
+  for (std::size_t i = 1; i < 5 * kArchiveBlockEntries + 3; ++i) {
+    descriptor[0] = static_cast<double>(i);
+    archive.add(descriptor, GenomeId{i + 1}, 0);
+    EXPECT_LE(archive.reserved_values(), (archive.size() + kArchiveBlockEntries) * dimension);
+  }
+  EXPECT_EQ(archive.entry(0).descriptor.data(), first);  // spans stay valid as it grows
+  for (std::size_t i = 0; i < archive.size(); ++i)
+    ASSERT_EQ(archive.entry(i).descriptor[0], static_cast<double>(i));
+  EXPECT_THROW(archive.entry(archive.size()), std::out_of_range);
+}
+
 Individual with_descriptor(std::uint64_t id, std::vector<double> descriptor) {
   Individual individual;
   individual.id = GenomeId{id};

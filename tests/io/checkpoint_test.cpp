@@ -50,13 +50,13 @@ void expect_same(const Checkpoint& a, const Checkpoint& b) {
 TEST(Checkpoint, StateRoundTripsExactlyAndWritesTheSameContentAgain) {
   const test::TempDirectory dir;
   const Checkpoint original = sample_checkpoint(7);
-  write_checkpoint(dir / "a.ckpt.h5", original);
+  write_checkpoint(dir / "a.ckpt.h5", original.content());
   const Checkpoint read = read_checkpoint(dir / "a.ckpt.h5");
   expect_same(read, original);
   // Unevaluated members come back without a descriptor, evaluated ones with theirs.
   EXPECT_TRUE(read.state.population.back().evaluation.descriptor.empty());
   EXPECT_THAT(read.state.population.front().evaluation.descriptor, SizeIs(kDimension));
-  write_checkpoint(dir / "b.ckpt.h5", read);
+  write_checkpoint(dir / "b.ckpt.h5", read.content());
   EXPECT_EQ(h5::content_digests(h5::File::open(dir / "a.ckpt.h5", h5::Access::read_only)),
             h5::content_digests(h5::File::open(dir / "b.ckpt.h5", h5::Access::read_only)));
   EXPECT_FALSE(std::filesystem::exists(dir / "a.ckpt.h5.tmp"));
@@ -64,7 +64,7 @@ TEST(Checkpoint, StateRoundTripsExactlyAndWritesTheSameContentAgain) {
 
 TEST(Checkpoint, OnlyTheNewestAreKept) {
   const test::TempDirectory dir;
-  for (int g = 1; g <= 5; ++g) save_checkpoint(dir / "run", sample_checkpoint(g), 3);
+  for (int g = 1; g <= 5; ++g) save_checkpoint(dir / "run", sample_checkpoint(g).content(), 3);
   std::vector<int> kept;
   for (const CheckpointFile& f : list_checkpoints(dir / "run")) kept.push_back(f.generation);
   EXPECT_THAT(kept, ElementsAre(3, 4, 5));
@@ -73,7 +73,7 @@ TEST(Checkpoint, OnlyTheNewestAreKept) {
 
 TEST(Checkpoint, ATruncatedNewestIsReportedAndThePreviousOneUsed) {
   const test::TempDirectory dir;
-  for (int g = 1; g <= 3; ++g) save_checkpoint(dir / "run", sample_checkpoint(g), 3);
+  for (int g = 1; g <= 3; ++g) save_checkpoint(dir / "run", sample_checkpoint(g).content(), 3);
   const auto newest = checkpoint_path(dir / "run", 3);
   test::truncate_file(newest, std::filesystem::file_size(newest) / 2);
   const CheckpointSearch search = find_newest_checkpoint(dir / "run");
@@ -87,7 +87,7 @@ TEST(Checkpoint, ATruncatedNewestIsReportedAndThePreviousOneUsed) {
 TEST(Checkpoint, ChangedContentFailsTheChecksum) {
   const test::TempDirectory dir;
   const auto path = dir / "c.ckpt.h5";
-  write_checkpoint(path, sample_checkpoint(4));
+  write_checkpoint(path, sample_checkpoint(4).content());
   {
     // A value changed behind the checkpoint's back (as a flipped bit the HDF5 checks miss).
     const h5::File file = h5::File::open(path, h5::Access::read_write);
@@ -102,7 +102,7 @@ TEST(Checkpoint, ChangedContentFailsTheChecksum) {
 TEST(Checkpoint, FlippedBytesAnywhereAreNeverReadSilently) {
   const test::TempDirectory dir;
   const auto path = dir / "c.ckpt.h5";
-  write_checkpoint(path, sample_checkpoint(4));
+  write_checkpoint(path, sample_checkpoint(4).content());
   const auto size = std::filesystem::file_size(path);
   const Checkpoint original = read_checkpoint(path);
   int detected = 0, harmless = 0;
@@ -125,7 +125,7 @@ TEST(Checkpoint, FlippedBytesAnywhereAreNeverReadSilently) {
 
 TEST(Checkpoint, NewerThanTheRunFileOrForeignFilesAreNotUsed) {
   const test::TempDirectory dir;
-  for (int g = 1; g <= 3; ++g) save_checkpoint(dir / "run", sample_checkpoint(g), 3);
+  for (int g = 1; g <= 3; ++g) save_checkpoint(dir / "run", sample_checkpoint(g).content(), 3);
   EXPECT_EQ(find_newest_checkpoint(dir / "run", 2).checkpoint->state.generation, 2);
   EXPECT_FALSE(find_newest_checkpoint(dir / "none").checkpoint);
   h5::File::create(dir / "run" / "gen-00009.ckpt.h5").close();

@@ -574,7 +574,7 @@ TEST_F(Resume, OtherParametersThanTheJobOrACheckpointWasMadeWithAreRefusedByName
   JobParams other = job_from_json(checkpoint.job_json);
   other.world.simulation.seed += 1;
   checkpoint.job_json = job_to_json(other);
-  write_checkpoint(newest, checkpoint);
+  write_checkpoint(newest, checkpoint.content());
   const Outcome refused = resume();
   EXPECT_EQ(refused.status, 1);
   EXPECT_THAT(refused.output,
