@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "evo/condition.hpp"
 #include "io/job/job_file.hpp"
 #include "jobs/cli/commands.hpp"
 #include "jobs/plan/cost_model.hpp"
@@ -83,6 +84,22 @@ void add_plan_command(CLI::App& app, const Console& console) {
         " --time=" + hours_minutes(1.5 * p.wall_seconds) + ":00" +
         " --mem-per-cpu=" + std::to_string(static_cast<long long>(std::ceil(mem / 1048576.0))) +
         "M";
+    // Each novelty condition's archive growth, which sizes the master's memory and scoring.
+    nlohmann::ordered_json growth = nlohmann::ordered_json::object();
+    std::string growth_text;
+    for (const std::string& condition : job.experiment.conditions) {
+      if (!parse_condition(condition, job.evo.novelty).uses_novelty()) continue;
+      const double entries = archive_growth(job, times, condition);
+      growth[condition] = entries;
+      char part[96];
+      std::snprintf(part, sizeof part, "%s%s %.1f", growth_text.empty() ? "" : ", ",
+                    condition.c_str(), entries);
+      growth_text += part;
+    }
+    if (!growth_text.empty())
+      growth_text += times.archive_growth.empty()
+                         ? " entries per generation at most (the population; --from measures it)"
+                         : " entries per generation, measured";
     std::vector<FarmPrediction> farm;
     if (args->farm)
       for (int n : {16, 64, 256, 1024, 4096, args->workers})
@@ -99,6 +116,7 @@ void add_plan_command(CLI::App& app, const Console& console) {
                                {"efficiency", p.efficiency},
                                {"worker_memory_bytes", p.worker_memory_bytes},
                                {"master_memory_bytes", p.master_memory_bytes},
+                               {"archive_growth", growth},
                                {"result_bytes", p.result_bytes},
                                {"checkpoint_bytes", p.checkpoint_bytes},
                                {"trajectory_bytes_at_most", p.trajectory_bytes},
@@ -123,8 +141,9 @@ void add_plan_command(CLI::App& app, const Console& console) {
                   p.evaluations, p.cpu_seconds / 3600.0, p.master_seconds / 3600.0, hours,
                   args->workers, 100.0 * p.efficiency);
     console.out << line << "memory       " << human_bytes(p.worker_memory_bytes) << " per worker, "
-                << human_bytes(p.master_memory_bytes) << " for the master\n"
-                << "disk         " << human_bytes(p.result_bytes) << " of run files, "
+                << human_bytes(p.master_memory_bytes) << " for the master\n";
+    if (!growth_text.empty()) console.out << "archive      " << growth_text << "\n";
+    console.out << "disk         " << human_bytes(p.result_bytes) << " of run files, "
                 << human_bytes(p.checkpoint_bytes) << " of checkpoints, at most "
                 << human_bytes(p.trajectory_bytes) << " of trajectories\n"
                 << "submit       " << sbatch << " cluster/experiment.sbatch ...\n";

@@ -7,10 +7,11 @@
 #include <stdexcept>
 
 #include "evo/condition.hpp"
+#include "evo/novelty.hpp"
 #include "io/store/run_file.hpp"
+#include "jobs/plan/farm_model.hpp"
 #include "jobs/store/experiment.hpp"
 #include "jobs/store/experiment_store.hpp"
-#include "jobs/plan/farm_model.hpp"
 
 namespace benthic {
 namespace {
@@ -28,19 +29,24 @@ constexpr int kTail = 5;  // generations whose mean stands for the generations p
 constexpr double kRowBytes = 250.0;
 constexpr double kCellBytes = 8500.0;
 constexpr double kProcessBytes = 40e6;
+// The master's resident memory with no archive: 29.9 MB measured for a survival-only job.
+constexpr double kMasterProcessBytes = 30e6;
 constexpr double kFrameCellBytes = 80.0;
+// Bytes of one population member in the master besides its descriptor: genome, lineage, results.
+constexpr double kMemberBytes = 1000.0;
 
 int elites(const JobParams& job, const Condition& condition) {
   if (job.evo.evolution.elites == EliteRule::best) return 1;
   return static_cast<int>(condition.objectives.size());
 }
 
-// Archive entries per generation of a novelty run in the default model: half the population.
-double archive_growth(const JobParams& job) {
-  return 0.5 * job.evo.evolution.population;
-}
-
 }  // namespace
+
+double archive_growth(const JobParams& job, const EvaluationTimeModel& times,
+                      const std::string& condition) {
+  const auto measured = times.archive_growth.find(condition);
+  return measured != times.archive_growth.end() ? measured->second : job.evo.evolution.population;
+}
 
 double EvaluationTimeModel::at(int generation) const {
   if (mean_seconds.empty()) return 0;
@@ -69,6 +75,7 @@ EvaluationTimeModel measured_time_model(const std::filesystem::path& directory) 
   std::vector<double> sum, count;
   std::vector<std::vector<double>> samples;
   double bytes = 0, rows = 0, longest = 0, evaluations = 0;
+  std::map<std::string, double> archived, archive_generations;  // by condition
   std::size_t files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(directory / "runs")) {
     if (entry.path().extension() != ".h5") continue;
@@ -76,6 +83,11 @@ EvaluationTimeModel measured_time_model(const std::filesystem::path& directory) 
     const RunFile run =
         RunFile::open(MirroredRunFile(entry.path()).readable_copy(), h5::Access::read_only);
     const int done = run.generations_done();
+    if (done > 0) {
+      const std::string condition = run.header().spec.condition;
+      archived[condition] += static_cast<double>(run.statistics().back().stats.archive_size);
+      archive_generations[condition] += done;
+    }
     for (int g = 0; g < done; ++g) {
       if (static_cast<int>(sum.size()) <= g)
         sum.resize(g + 1, 0.0), count.resize(g + 1, 0.0), samples.resize(g + 1);
@@ -99,6 +111,8 @@ EvaluationTimeModel measured_time_model(const std::filesystem::path& directory) 
     throw std::runtime_error(directory.string() + " holds no finished generation to measure");
   m.max_seconds = longest;
   m.bytes_per_row = rows > 0 ? bytes / rows : 0;
+  for (const auto& [condition, entries] : archived)
+    m.archive_growth[condition] = entries / archive_generations[condition];
   m.source = "measured in " + directory.string() + ": " + std::to_string(files) + " run files, " +
              std::to_string(m.mean_seconds.size()) + " generations, " +
              std::to_string(static_cast<long long>(evaluations)) +
@@ -124,10 +138,12 @@ CostPlan plan_job(const JobParams& job, int workers, const EvaluationTimeModel& 
   p.runs = runs.size();
   const int generations = job.evo.evolution.generations;
   const double population = job.evo.evolution.population;
-  double rows_bytes = 0, archive_values = 0;
+  double rows_bytes = 0;
+  std::vector<double> archive_values(runs.size(), 0.0);  // by run, at the end
   for (int g = 0; g < generations; ++g) {
     double generation_cpu = 0, generation_evaluations = 0;
-    for (const RunSpec& run : runs) {
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      const RunSpec& run = runs[r];
       const double n = evaluations_in_generation(job, run.condition, g);
       generation_evaluations += n;
       generation_cpu += n * times.at(g);
@@ -138,10 +154,10 @@ CostPlan plan_job(const JobParams& job, int workers, const EvaluationTimeModel& 
                     (times.bytes_per_row > 0 ? times.bytes_per_row : kRowBytes + 4.0 * dimension);
       if (condition.uses_novelty()) {
         // k nearest neighbours of every individual among the archive and the population.
-        const double archive = archive_growth(job) * g;
+        const double growth = archive_growth(job, times, run.condition);
         p.master_seconds +=
-            population * (archive + population) * dimension * MasterCosts{}.per_novelty_value;
-        archive_values += archive_growth(job) * dimension;
+            population * (growth * g + population) * dimension * MasterCosts{}.per_novelty_value;
+        archive_values[r] += growth * dimension;
       }
     }
     p.evaluations += generation_evaluations;
@@ -154,11 +170,22 @@ CostPlan plan_job(const JobParams& job, int workers, const EvaluationTimeModel& 
   p.wall_seconds += p.master_seconds;
   p.efficiency = p.wall_seconds > 0 ? p.cpu_seconds / (workers * p.wall_seconds) : 0;
   p.worker_memory_bytes = kProcessBytes + kCellBytes * job.world.simulation.max_cells;
-  p.master_memory_bytes =
-      kProcessBytes + 8.0 * archive_values + static_cast<double>(p.runs) * population * 2000.0;
+  // The master holds every run's archive (with at most a block of slack), the descriptors of
+  // its parents and children and their genomes, and while it writes a checkpoint one more copy
+  // of that run's archive: the largest counts (measured in docs/mpi-farm.md, "Sizing a job").
+  double all_archives = 0, largest_archive = 0, slack_and_populations = 0;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const double dimension =
+        static_cast<double>(stored_descriptor_dimension(runs[r].condition, job.world.descriptors));
+    all_archives += 8.0 * archive_values[r];
+    largest_archive = std::max(largest_archive, 8.0 * archive_values[r]);
+    slack_and_populations += 8.0 * dimension * (kArchiveBlockEntries + 2.0 * population) +
+                             2.0 * population * kMemberBytes;
+  }
+  p.master_memory_bytes = kMasterProcessBytes + all_archives + largest_archive + slack_and_populations;
   p.result_bytes = rows_bytes;
-  p.checkpoint_bytes = static_cast<double>(p.runs) * job.output.checkpoints_kept *
-                       (population * 1000.0 + 8.0 * archive_values / std::max<double>(1, p.runs));
+  p.checkpoint_bytes = job.output.checkpoints_kept *
+                       (static_cast<double>(p.runs) * population * 1000.0 + all_archives);
   if (job.output.trajectory_every > 0) {
     const double trajectories =
         static_cast<double>(p.runs) *

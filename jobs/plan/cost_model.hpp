@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,10 @@ struct EvaluationTimeModel {
   std::vector<std::vector<double>> samples;  // every measured evaluation time, by generation
   double max_seconds = 0;                    // the longest evaluation seen (or assumed)
   double bytes_per_row = 0;                  // run-file bytes per individual row
-  std::string source;                        // what the numbers are
+  // Novelty-archive entries added per generation, by condition (mean over the pilot's runs of
+  // that condition); a condition missing here adds at most the whole population.
+  std::map<std::string, double> archive_growth;
+  std::string source;  // what the numbers are
   double at(int generation) const;
 };
 
@@ -29,7 +33,8 @@ struct EvaluationTimeModel {
 EvaluationTimeModel default_time_model(const JobParams& job);
 
 // Measured in the run files of DIR (an experiment directory): the mean time of the simulated
-// individuals of each generation over every run, and the run files' bytes per row. Throws
+// individuals of each generation over every run, the run files' bytes per row and each
+// condition's archive growth. Throws
 // std::runtime_error when DIR holds no finished generation.
 EvaluationTimeModel measured_time_model(const std::filesystem::path& directory);
 
@@ -49,6 +54,11 @@ struct CostPlan {
 // children that are crossed or mutated (a plain copy reuses its parent's result), elites never.
 double evaluations_in_generation(const JobParams& job, const std::string& condition,
                                  int generation);
+
+// Archive entries a novelty run of `condition` adds per generation: the pilot's measurement,
+// else at most the whole population (an upper bound: each member is archived at most once).
+double archive_growth(const JobParams& job, const EvaluationTimeModel& times,
+                      const std::string& condition);
 
 CostPlan plan_job(const JobParams& job, int workers, const EvaluationTimeModel& times);
 

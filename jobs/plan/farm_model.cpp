@@ -132,7 +132,7 @@ FarmPrediction simulate_farm(const JobParams& job, const EvaluationTimeModel& ti
       if (r.novelty)
         cost +=
             costs.per_novelty_value * population * (r.archive + population) * r.descriptor_values;
-      r.archive += costs.archive_growth * population;
+      r.archive += archive_growth(job, times, r.condition);
       if (++r.generation < generations) enqueue_generation(static_cast<std::size_t>(run));
     }
     master_free = begin + cost;

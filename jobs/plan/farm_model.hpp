@@ -24,7 +24,6 @@ struct MasterCosts {
   // small archive and on synthetic ones of large archives (tests/bench/novelty_bench). Twice
   // that, as a margin for archives less alike than those.
   double per_novelty_value = 0.3e-9;
-  double archive_growth = 0.5;  // archive entries per generation, as a fraction of the population
 };
 
 struct FarmPrediction {

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "evo/condition.hpp"
 #include "io/job/job_file.hpp"
 #include "io/store/run_file.hpp"
 #include "io/store_testing.hpp"
@@ -78,6 +79,39 @@ TEST(Plan, MeasuredModelReadsEveryGenerationOfThePilot) {
             (m.mean_seconds[0] + m.mean_seconds[1] + m.mean_seconds[2] + m.mean_seconds[3]) /
                 4.0);  // past the pilot: its last (up to 5) mean
   EXPECT_THROW(measured_time_model(experiment()), std::exception);  // no runs/ there
+}
+
+TEST(Plan, ArchiveGrowthIsThePilotsOrAtMostThePopulation) {
+  const JobParams job = load_job((experiment() / "plan.toml").string()).params;
+  const EvaluationTimeModel pilot = measured_time_model(experiment() / "out");
+  double entries = 0, generations = 0;
+  for (const char* run : {"nm0-1.h5", "nm0-2.h5"}) {
+    const RunFile file = RunFile::open(experiment() / "out" / "runs" / run, h5::Access::read_only);
+    entries += static_cast<double>(file.statistics().back().stats.archive_size);
+    generations += file.generations_done();
+  }
+  ASSERT_GT(entries, 0);
+  EXPECT_DOUBLE_EQ(archive_growth(job, pilot, "nm0"), entries / generations);
+  EXPECT_DOUBLE_EQ(archive_growth(job, pilot, "survival"), 0.0);
+  EXPECT_DOUBLE_EQ(archive_growth(job, default_time_model(job), "nm0"), 24.0);
+}
+
+TEST(Plan, TheMastersMemoryHoldsEveryArchiveAndACheckpointsCopyOfTheLargest) {
+  JobParams job = load_job((experiment() / "plan.toml").string()).params;
+  job.experiment.conditions = {"nm2"};
+  job.experiment.runs_per_condition = 3;
+  const EvaluationTimeModel model = default_time_model(job);
+  const CostPlan three = plan_job(job, 2, model);
+  job.experiment.runs_per_condition = 6;
+  const CostPlan six = plan_job(job, 2, model);
+  const double dimension =
+      static_cast<double>(stored_descriptor_dimension("nm2", job.world.descriptors));
+  // Each nm2 run archives at most its population every generation: 24 x 4 entries of 8 bytes
+  // a value; three runs more add three archives.
+  const double archive = 8.0 * dimension * 24 * 4;
+  EXPECT_GT(six.master_memory_bytes - three.master_memory_bytes, 3 * archive);
+  EXPECT_LT(six.master_memory_bytes - three.master_memory_bytes, 3 * archive + 3 * 2e6);
+  EXPECT_GT(three.master_memory_bytes, 30e6 + 4 * archive);  // three, and the checkpoint's copy
 }
 
 TEST(Plan, WallTimeFallsWithWorkersAndTheCommandPrintsThePlan) {
