@@ -3,12 +3,14 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "io/store/descriptor_names.hpp"
-#include "io/store/archive_table.hpp"
 #include "io/h5/atomic_file.hpp"
 #include "io/h5/attribute.hpp"
 #include "io/h5/checksum.hpp"
 #include "io/h5/isolation.hpp"
+#include "io/job/job_errors.hpp"
+#include "io/job/job_file.hpp"
+#include "io/store/archive_table.hpp"
+#include "io/store/descriptor_names.hpp"
 #include "io/store/population_table.hpp"
 #include "io/store/run_identity.hpp"
 
@@ -94,8 +96,9 @@ RunFile RunFile::create(const std::filesystem::path& path, const RunFileHeader& 
   file.write_scalar<std::string>("job", header.job_json);
   h5::PopulationTable::create(file, header.descriptor_dimension);
   h5::ArchiveTable::create(file, header.descriptor_dimension);
-  // The descriptor's column names (io/store/descriptor_names.hpp), for readers and `benthic export`;
-  // left out above kMaxNamedColumns (an attribute's 64 KiB limit; Nm2 of 20x20 images is 2000).
+  // The descriptor's column names (io/store/descriptor_names.hpp), for readers and `benthic
+  // export`; left out above kMaxNamedColumns (an attribute's 64 KiB limit; Nm2 of 20x20 images is
+  // 2000).
   constexpr std::size_t kMaxNamedColumns = 2048;
   if (header.descriptor_dimension <= kMaxNamedColumns) {
     const std::vector<std::string> names =
@@ -115,13 +118,18 @@ std::string describe_run(const RunSpec& spec) {
          ", seed " + std::to_string(spec.seed) + ")";
 }
 
-// The job as JSON without evolution.generations; null when it is not JSON.
-nlohmann::json job_but_generations(const std::string& job_json) {
-  nlohmann::json job = nlohmann::json::parse(job_json, nullptr, false);
-  if (job.is_discarded()) return nullptr;
-  if (job.is_object() && job.contains("evolution") && job["evolution"].is_object())
+// The job as this version reads it, without evolution.generations; null when it cannot be
+// read. Read, not compared as text: a key added since the file was written takes its default,
+// which keeps the behaviour of the version that wrote it, so a newer benthic still knows an
+// older experiment's runs as its own.
+nlohmann::json comparable_job(const std::string& job_json) {
+  try {
+    nlohmann::json job = nlohmann::json::parse(job_to_json(job_from_json(job_json)));
     job["evolution"].erase("generations");
-  return job;
+    return job;
+  } catch (const JobFileError&) {
+    return nullptr;
+  }
 }
 
 }  // namespace
@@ -134,8 +142,8 @@ std::string run_identity_mismatch(const RunFileHeader& header, const RunSpec& ex
     return "belongs to run " + describe_run(found) + " of experiment '" + header.experiment +
            "', not to " + describe_run(expected) + " of experiment '" + experiment +
            "' as experiment.h5 lists it";
-  const nlohmann::json stored = job_but_generations(header.job_json);
-  if (stored.is_null() || stored != job_but_generations(job_json))
+  const nlohmann::json stored = comparable_job(header.job_json);
+  if (stored.is_null() || stored != comparable_job(job_json))
     return "was made with another job than experiment.h5's (beyond evolution.generations)";
   return "";
 }

@@ -6,10 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <nlohmann/json.hpp>
 
-#include "io/store/archive_table.hpp"
 #include "io/h5/attribute.hpp"
 #include "io/h5/checksum.hpp"
+#include "io/job/job_file.hpp"
+#include "io/store/archive_table.hpp"
 #include "io/store/population_table.hpp"
 #include "io/store_testing.hpp"
 
@@ -160,6 +162,30 @@ TEST(RunFile, DamagedOrForeignFilesAreReportedByName) {
   h5::File::create(dir / "other.h5").close();
   EXPECT_THAT(test::store_error_of([&] { RunFile::open(dir / "other.h5", h5::Access::read_only); }),
               HasSubstr("not one of benthic's"));
+}
+
+// An experiment written by an older benthic: its jobs lack a key added since, whose default
+// keeps the old behaviour. The run is still the experiment's own; another value is another job.
+TEST(RunFile, AJobWrittenBeforeAKeyExistedIsTheSameJobAsItsReadingNow) {
+  const JobParams job;
+  nlohmann::json older = nlohmann::json::parse(job_to_json(job));
+  ASSERT_TRUE(older["world"].contains("noise_seed_scope"));
+  older["world"].erase("noise_seed_scope");
+  RunFileHeader stored = header();
+  stored.experiment = job.experiment.name;
+  stored.job_json = older.dump();
+  const RunSpec& spec = stored.spec;
+  EXPECT_EQ(run_identity_mismatch(stored, spec, job.experiment.name, job_to_json(job)), "");
+  JobParams raised = job;
+  raised.evo.evolution.generations += 10;  // what resume may change
+  EXPECT_EQ(run_identity_mismatch(stored, spec, job.experiment.name, job_to_json(raised)), "");
+  JobParams other = job;
+  other.evo.evolution.population += 1;
+  EXPECT_THAT(run_identity_mismatch(stored, spec, job.experiment.name, job_to_json(other)),
+              HasSubstr("another job"));
+  stored.job_json = "{not json";
+  EXPECT_THAT(run_identity_mismatch(stored, spec, job.experiment.name, job_to_json(job)),
+              HasSubstr("another job"));
 }
 
 TEST(MirroredRunFile, AReaderIsSentToTheMirrorOnlyWhileTheRunFileIsChangingAndTheMirrorIsNot) {
