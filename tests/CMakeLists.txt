@@ -65,6 +65,9 @@ endif()
 add_test(NAME jobs_disk_full COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/jobs/disk_full_test.sh
                                      $<TARGET_FILE:benthic> ${PROJECT_SOURCE_DIR})
 set_tests_properties(jobs_disk_full PROPERTIES LABELS "jobs;unit" SKIP_RETURN_CODE 77 TIMEOUT 300)
+if(BENTHIC_SANITIZE)  # the engine is about a hundred times slower there
+  set_tests_properties(jobs_disk_full PROPERTIES TIMEOUT 1800)
+endif()
 
 # Installed to a temporary prefix from a copy of the build tree's rules, the copy deleted, then
 # used from another directory (77 is a skip: no Python with h5py and matplotlib).

@@ -16,7 +16,9 @@ trap cleanup EXIT
 fail() { echo "FAIL: $*"; echo "--- output:"; cat "$mnt.log" 2>/dev/null; exit 1; }
 
 job="$source_dir/jobs/quickstart.toml"
-set -- --set evolution.generations=2
+# Short organisms (duration 20 of 100): still 5 MB of results for the 2 MiB, six times faster
+# (the sanitizer build runs this too).
+set -- --set evolution.generations=2 --set world.duration=20
 "$benthic" run "$job" "$@" --out "$mnt/q" >"$mnt.out" 2>"$mnt.log"
 status=$?
 [ $status = 1 ] || fail "exit status $status, expected 1"
