@@ -1,5 +1,6 @@
 // `benthic plan JOB.toml [--workers N] [--from DIR] [--set k=v]... [--json]`: what a job will
 // cost before it is submitted (jobs/plan/cost_model.hpp).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -20,6 +21,7 @@ namespace {
 struct PlanArguments {
   JobArguments job;
   int workers = 16;
+  int tasks_per_node = 16;
   std::string from;
   bool json = false;
   bool farm = false;
@@ -56,7 +58,8 @@ void add_plan_command(CLI::App& app, const Console& console) {
       "experiment with --from DIR: the mean time of each generation's simulated genomes, later "
       "generations costing what its last five did; without --from a rough default "
       "(docs/mpi-farm.md, \"Sizing a job\"). Also: the master's novelty scoring, memory per rank "
-      "and the disk for run files, checkpoints and (at most) trajectories, and an sbatch line. "
+      "and the disk for run files, checkpoints and (at most) trajectories, and an sbatch line "
+      "(memory per CPU such that rank 0's node of --tasks-per-node tasks holds the master). "
       "Predictions from a pilot are lower bounds when organisms keep growing.\n"
       "Examples:\n"
       "  benthic plan jobs/paper.toml --workers 64\n"
@@ -65,6 +68,11 @@ void add_plan_command(CLI::App& app, const Console& console) {
   add_job_arguments(*command, args->job);
   command->add_option("--workers", args->workers, "worker ranks (mpirun -np N+1)")
       ->check(CLI::Range(1, 1000000));
+  command
+      ->add_option("--tasks-per-node", args->tasks_per_node,
+                   "MPI tasks on each node of the cluster (its cores): sizes the sbatch line's "
+                   "--mem-per-cpu so that rank 0's node holds the master (default 16)")
+      ->check(CLI::Range(1, 100000));
   command->add_option("--from", args->from,
                       "an experiment directory whose measured evaluation times to use");
   command->add_flag("--json", args->json, "print the plan as one JSON object");
@@ -77,13 +85,19 @@ void add_plan_command(CLI::App& app, const Console& console) {
         args->from.empty() ? default_time_model(job) : measured_time_model(args->from);
     const CostPlan p = plan_job(job, args->workers, times);
     const double hours = p.wall_seconds / 3600.0;
-    // sbatch --time with a margin of half again, --mem-per-cpu from the larger rank.
-    const double mem = std::max(p.worker_memory_bytes, p.master_memory_bytes) * 1.5;
-    const std::string sbatch =
-        "sbatch --ntasks=" + std::to_string(args->workers + 1) +
+    // sbatch --time and memory with a margin of half again. SLURM pools --mem-per-cpu over the
+    // tasks of a node, so rank 0's node of k tasks needs the master and k - 1 workers: the master's
+    // excess is shared by k, and --ntasks-per-node makes k what was assumed.
+    const int tasks = args->workers + 1;
+    const int per_node = std::min(tasks, args->tasks_per_node);
+    const double excess = std::max(0.0, p.master_memory_bytes - p.worker_memory_bytes);
+    const double mem = 1.5 * (p.worker_memory_bytes + excess / per_node);
+    std::string sbatch =
+        "sbatch --ntasks=" + std::to_string(tasks) +
         " --time=" + hours_minutes(1.5 * p.wall_seconds) + ":00" +
         " --mem-per-cpu=" + std::to_string(static_cast<long long>(std::ceil(mem / 1048576.0))) +
         "M";
+    if (tasks > per_node) sbatch += " --ntasks-per-node=" + std::to_string(per_node);
     // Each novelty condition's archive growth, which sizes the master's memory and scoring.
     nlohmann::ordered_json growth = nlohmann::ordered_json::object();
     std::string growth_text;

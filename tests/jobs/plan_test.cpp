@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -24,6 +25,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 const std::string kBenthic = BENTHIC_BINARY_DIR "/jobs/benthic";
 constexpr const char* kJob =
@@ -133,6 +135,26 @@ TEST(Plan, WallTimeFallsWithWorkersAndTheCommandPrintsThePlan) {
   EXPECT_GT(j.at("evaluations").get<double>(), 0.0);
   EXPECT_THAT(run(kBenthic + " plan " + (experiment() / "plan.toml").string() + " --workers 0"),
               HasSubstr("--workers"));
+}
+
+// SLURM pools --mem-per-cpu over a node's tasks: rank 0's node of k tasks must hold the master
+// and k - 1 workers, with half again as margin.
+TEST(Plan, TheSbatchMemoryPerCpuLetsRankZerosNodeHoldTheMaster) {
+  const std::string plan = kBenthic + " plan " + (experiment() / "plan.toml").string() +
+                           " --set 'experiment.conditions=[\"nm2\"]'" +
+                           " --set evolution.generations=100 --workers 40";
+  const nlohmann::json j = nlohmann::json::parse(run(plan + " --tasks-per-node 8 --json"));
+  const double master = j.at("master_memory_bytes"), worker = j.at("worker_memory_bytes");
+  ASSERT_GT(master, worker);
+  const long per_cpu = std::lround(std::ceil(1.5 * (worker + (master - worker) / 8) / 1048576.0));
+  const std::string sbatch = j.at("sbatch");
+  EXPECT_THAT(sbatch, HasSubstr("--ntasks=41 "));
+  EXPECT_THAT(sbatch, HasSubstr("--mem-per-cpu=" + std::to_string(per_cpu) + "M"));
+  EXPECT_THAT(sbatch, HasSubstr("--ntasks-per-node=8"));
+  EXPECT_LE(8 * 1.5 * worker + 1.5 * (master - worker), 8.0 * per_cpu * 1048576.0);
+  // All on one node: no --ntasks-per-node, the excess shared by every task.
+  const nlohmann::json one = nlohmann::json::parse(run(plan + " --tasks-per-node 64 --json"));
+  EXPECT_THAT(one.at("sbatch").get<std::string>(), Not(HasSubstr("--ntasks-per-node")));
 }
 
 // One run, one generation of 24 genomes of exactly 1 s each: with 24 workers or more every task
