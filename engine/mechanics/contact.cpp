@@ -2,13 +2,37 @@
 
 namespace benthic {
 
+namespace {
+
+std::uint64_t pair_key(const Contact& c) {
+  return std::uint64_t{c.a} << 32 | c.b;
+}
+
+}  // namespace
+
+bool ContactAdjacency::built_from(const std::vector<Contact>& contacts,
+                                  std::size_t cell_count) const {
+  if (cell_count != built_cells_ || contacts.size() != built_pairs_.size()) return false;
+  for (std::size_t k = 0; k < contacts.size(); ++k)
+    if (pair_key(contacts[k]) != built_pairs_[k]) return false;
+  return true;
+}
+
 void ContactAdjacency::rebuild(const std::vector<Contact>& contacts, std::size_t cell_count) {
+  // The lists depend only on the count and on each contact's pair.
+  if (built_from(contacts, cell_count)) return;
+  built_cells_ = cell_count;
+  built_pairs_.resize(contacts.size());
   offset.assign(cell_count + 1, 0);
   if (contacts.empty()) {  // every cell alone (a seed): nothing to count or place
     contact.clear(), partner.clear();
     return;
   }
-  for (const Contact& c : contacts) ++offset[c.a + 1], ++offset[c.b + 1];
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    const Contact& c = contacts[k];
+    ++offset[c.a + 1], ++offset[c.b + 1];
+    built_pairs_[k] = pair_key(c);
+  }
   for (std::size_t i = 0; i < cell_count; ++i) offset[i + 1] += offset[i];
   contact.resize(offset[cell_count]);
   partner.resize(offset[cell_count]);

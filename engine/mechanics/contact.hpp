@@ -36,10 +36,18 @@ struct ContactAdjacency {
   std::vector<std::uint32_t> partner;       // the other cell of contact[p], for quick lookups
   std::vector<std::uint32_t> fill_scratch;  // rebuild's, kept so that a step allocates nothing
 
+  // The lists of `contacts` among `cell_count` cells; kept as they are when the cells' count and
+  // every contact's pair are those of the last build (most steps of a small organism).
   void rebuild(const std::vector<Contact>& contacts, std::size_t cell_count);
   // Contacts of cell i: contact[offset[i]] .. contact[offset[i + 1] - 1].
   std::uint32_t begin(std::size_t i) const { return offset[i]; }
   std::uint32_t end(std::size_t i) const { return offset[i + 1]; }
+
+ private:
+  bool built_from(const std::vector<Contact>& contacts, std::size_t cell_count) const;
+
+  std::size_t built_cells_ = SIZE_MAX;      // cell_count of the last build (none yet)
+  std::vector<std::uint64_t> built_pairs_;  // (a << 32) | b of every contact of the last build
 };
 
 // Removes the contacts of dead cells and renumbers the others' cell indices after the cells were
