@@ -164,6 +164,10 @@ void behave(const WorldModel& model, WorldState& state, WorldScratch& scratch) {
   model.network.step_cells(state.grn.leftCols(static_cast<Eigen::Index>(n)));
   // Division reads the mother's contacts; those before the daughters born in this phase.
   const Physics::CellContacts known = scratch.physics.contacts_of_cells(state.contacts, n);
+  // Every cell's concentrations at once (contiguous columns): when all are finite, no cell's
+  // check below can fail (the loop changes no column of its cells), so none is made.
+  const bool all_concentrations_finite =
+      all_finite({state.grn.data(), n * static_cast<std::size_t>(state.grn.rows())});
   std::vector<std::uint8_t>& keep = scratch.keep;
   keep.assign(n, 1);
   bool any_dead = false;
@@ -173,7 +177,7 @@ void behave(const WorldModel& model, WorldState& state, WorldScratch& scratch) {
       continue;
     }
     state.biology.age[i] += model.params.simulation.dt;
-    check_concentrations(model, state, i);
+    if (!all_concentrations_finite) check_concentrations(model, state, i);
     express_outputs(model, state, i);
     if (!live_life_cycle(model, state, i, known)) keep[i] = 0, any_dead = true;
   }
