@@ -69,10 +69,11 @@ class AbsorptionCandidates {
     }
   };
 
-  // Brings the per-source values up to date with `sources` before a call of absorb_energy.
+  // Brings the per-source values up to date with `sources` before a call of absorb_energy
+  // (`same_places`: an index of the same sources to copy buckets from, or null).
   [[gnu::always_inline]] Bounds prepare(const WorldParams& params,
                                         std::span<const NutrientSource> sources,
-                                        SourceChanges changes);
+                                        SourceChanges changes, const SourceIndex* same_places);
   // The candidates of the cells [first, last): sources that may reach the box of those of them in
   // the mud, with the contents as the earlier groups left them, and that offer more than the
   // lowest nutrient level among them.
@@ -157,7 +158,8 @@ inline void AbsorptionCandidates::source_drained(std::uint32_t k, const Nutrient
 }
 
 inline AbsorptionCandidates::Bounds AbsorptionCandidates::prepare(
-    const WorldParams& params, std::span<const NutrientSource> sources, SourceChanges changes) {
+    const WorldParams& params, std::span<const NutrientSource> sources, SourceChanges changes,
+    const SourceIndex* same_places) {
   const bool reach_exponent_one = params.nutrient.reach_exponent == 1;
   const double reach2 = params.nutrient.reach * params.nutrient.reach;
   // 1 / R_t0^e, as available_nutrient computes it.
@@ -185,7 +187,7 @@ inline AbsorptionCandidates::Bounds AbsorptionCandidates::prepare(
   if (!(changes == SourceChanges::only_absorption && same_world && same_sources) &&
       derive_changed_sources(sources, derived_from_, !same_world,
                              [&](std::uint32_t k) { refresh(k, sources[k]); })) {
-    index_.build(sources, kNearReach * params.nutrient.reach, limit_);
+    index_.build(sources, kNearReach * params.nutrient.reach, limit_, same_places);
     kept_valid_ = false;
   }
   return {peak_.data(), ratio_.data(), reach2, inverse, params.nutrient.reach_exponent};

@@ -14,11 +14,12 @@ void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiolog
 
 void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiology& bio,
                    std::vector<NutrientSource>& sources, AbsorptionCandidates& candidates,
-                   SourceChanges changes) {
+                   SourceChanges changes, const SourceIndex* same_places) {
   const double dt = params.simulation.dt;
   const EnergyParams& e = params.energy;
   const double sense_below = params.nutrient.sense_below;
-  const AbsorptionCandidates::Bounds bounds = candidates.prepare(params, sources, changes);
+  const AbsorptionCandidates::Bounds bounds =
+      candidates.prepare(params, sources, changes, same_places);
   // A plain pointer, which the drains below cannot make the compiler reload (the vector is not
   // resized here).
   NutrientSource* const source = sources.data();

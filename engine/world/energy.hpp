@@ -26,10 +26,12 @@ T darcy_transfer(const EnergyParams& params, double dt, double area, T dp, doubl
 // SPEC §4, cell by cell in creation order: light while the sensed light exceeds the level, then
 // nutrient from each source in order whose available nutrient at the cell's centre exceeds the
 // level (drained at once). `candidates` says which sources are worth testing; `changes` what
-// changed the sources since its last call.
+// changed the sources since its last call; `same_places` an index of the same sources whose
+// buckets the candidates may copy (the nutrient field's), or null.
 void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiology& bio,
                    std::vector<NutrientSource>& sources, AbsorptionCandidates& candidates,
-                   SourceChanges changes = SourceChanges::unknown);
+                   SourceChanges changes = SourceChanges::unknown,
+                   const SourceIndex* same_places = nullptr);
 // The same with candidates of its own.
 void absorb_energy(const WorldParams& params, const CellStore& cells, CellBiology& bio,
                    std::vector<NutrientSource>& sources);

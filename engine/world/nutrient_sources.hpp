@@ -88,6 +88,9 @@ class NutrientField {
   // snapshot: after absorption has drained sources, update() first (or use nutrient_gradient).
   Vec3 gradient(const Vec3& point);
 
+  // The sources' index (see SensingCandidates::source_index).
+  const SourceIndex& source_index() const { return candidates_.source_index(); }
+
  private:
   template <int kExponent>
   double sum(const Vec3& point, double kappa) const;

@@ -53,6 +53,9 @@ class SensingCandidates {
   // call).
   std::span<const std::uint32_t> near_box(const Vec3& lo, const Vec3& hi, const Reach& reach);
 
+  // The index of the sources, for another index of the same sources to copy its buckets from.
+  const SourceIndex& source_index() const { return index_; }
+
  private:
   // The side of the cells of space that order the sensing cells into groups (a speed knob only).
   static constexpr double kSenseCell = 64.0;

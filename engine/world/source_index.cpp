@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "engine/core/same_bits.hpp"
+
 namespace benthic {
 
 namespace {
@@ -20,12 +22,33 @@ std::int64_t bucket_coordinate(double v, std::int64_t n) {
 }  // namespace
 
 void SourceIndex::build(std::span<const NutrientSource> sources, double near_reach,
-                        std::span<const double> reach2) {
-  place(sources, near_reach);
+                        std::span<const double> reach2, const SourceIndex* same_places) {
+  // A copy is what place() would compute (the buckets depend on nothing else), and set_reach
+  // below sets every source's far bit either way.
+  if (same_places != nullptr && same_places != this && same_places->placed_as(sources, near_reach))
+    *this = *same_places;
+  else
+    place(sources, near_reach);
   for (std::uint32_t k = 0; k < sources.size(); ++k) set_reach(k, reach2[k]);
 }
 
+bool SourceIndex::placed_as(std::span<const NutrientSource> sources, double near_reach) const {
+  if (!same_bits(placed_near_reach_, near_reach) || placed_xz_.size() != 2 * sources.size())
+    return false;
+  for (std::size_t k = 0; k < sources.size(); ++k)
+    if (!same_bits(placed_xz_[2 * k], sources[k].position.x()) ||
+        !same_bits(placed_xz_[2 * k + 1], sources[k].position.z()))
+      return false;
+  return true;
+}
+
 void SourceIndex::place(std::span<const NutrientSource> sources, double near_reach) {
+  placed_near_reach_ = near_reach;
+  placed_xz_.resize(2 * sources.size());
+  for (std::size_t k = 0; k < sources.size(); ++k) {
+    placed_xz_[2 * k] = sources[k].position.x();
+    placed_xz_[2 * k + 1] = sources[k].position.z();
+  }
   words_ = (sources.size() + 63) / 64;
   near_reach2_ = near_reach * near_reach;
   double min_x = 0, max_x = 0, min_z = 0, max_z = 0;

@@ -35,9 +35,11 @@ inline double box_distance_sq(const Vec3& lo, const Vec3& hi, double x, double y
 class SourceIndex {
  public:
   // Buckets the sources by position, with reach2[k] the reach of source k (see set_reach).
-  // Build again when a position changes (the users compare them bit for bit).
+  // Build again when a position changes (the users compare them bit for bit). The buckets of
+  // `same_places` are copied when it was placed with the same near_reach from sources at the
+  // same places (bit for bit): sensing and absorption index the same sources.
   void build(std::span<const NutrientSource> sources, double near_reach,
-             std::span<const double> reach2);
+             std::span<const double> reach2, const SourceIndex* same_places = nullptr);
 
   // Source k offers nothing beyond the squared distance reach2 (NaN: unknown). Ignored for a
   // source the index was not built with (it is built again before it is used).
@@ -58,6 +60,8 @@ class SourceIndex {
  private:
   // The buckets, every source far.
   void place(std::span<const NutrientSource> sources, double near_reach);
+  // Whether place(sources, near_reach) would give the buckets this index has.
+  bool placed_as(std::span<const NutrientSource> sources, double near_reach) const;
   void gather(const Vec3& lo, const Vec3& hi);
 
   double origin_x_ = 0, origin_z_ = 0, inverse_side_ = 1, near_reach2_ = 0;
@@ -67,6 +71,9 @@ class SourceIndex {
   std::vector<std::uint64_t> far_;       // the far sources
   std::vector<std::uint64_t> homeless_;  // sources without a finite place
   std::vector<std::uint64_t> gathered_;
+  // What the buckets were placed from: near_reach and each source's (x, z).
+  double placed_near_reach_ = 0;
+  std::vector<double> placed_xz_;
 };
 
 template <class F>

@@ -63,9 +63,10 @@ void sense(const WorldModel& model, WorldState& state, WorldScratch& scratch) {
 
 void transfer_energy(const WorldModel& model, WorldState& state, WorldScratch& scratch) {
   // Only absorption changes the sources (its scratch follows every drain); the nutrient field
-  // hears of the sources it drained.
+  // hears of the sources it drained. Sensing indexed the same sources just before: absorption's
+  // index copies its buckets.
   absorb_energy(model.params, state.cells, state.biology, state.sources, scratch.absorption,
-                SourceChanges::only_absorption);
+                SourceChanges::only_absorption, &scratch.nutrient_field.source_index());
   const std::span<const std::uint32_t> drained = scratch.absorption.drained();
   scratch.unseen_drains.insert(scratch.unseen_drains.end(), drained.begin(), drained.end());
   exchange_energy(model.params, state.contacts, state.biology);
