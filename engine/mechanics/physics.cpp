@@ -39,7 +39,26 @@ void Physics::step(const WorldParams& params, CellStore& cells, std::vector<Cont
   search_.find_new_contacts(cells, contacts, params);
 }
 
+namespace {
+
+// 0 when every value of cell i's state is finite, else NaN: v - v is 0 for a finite v and NaN
+// for an infinity or a NaN, and a NaN survives the sum.
+double non_finite_probe(const CellStore& cells, std::size_t i) {
+  const auto probe = [](const Vec3& v) {
+    return (v.x() - v.x()) + (v.y() - v.y()) + (v.z() - v.z());
+  };
+  return probe(cells.position[i]) + probe(cells.velocity[i]) + probe(cells.angular_velocity[i]) +
+         (cells.radius[i] - cells.radius[i]) + (cells.pressure[i] - cells.pressure[i]);
+}
+
+}  // namespace
+
 void check_finite(const CellStore& cells) {
+  // One sum over every cell, without a branch per value: the search for the first culprit
+  // below, for the message, runs only when it is not 0.
+  double probe = 0.0;
+  for (std::size_t i = 0; i < cells.size(); ++i) probe += non_finite_probe(cells, i);
+  if (probe == 0.0) return;
   for (std::size_t i = 0; i < cells.size(); ++i) {
     if (!cells.position[i].allFinite() || !cells.velocity[i].allFinite() ||
         !cells.angular_velocity[i].allFinite() || !std::isfinite(cells.radius[i]) ||
