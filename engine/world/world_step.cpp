@@ -39,6 +39,15 @@ Vec3 division_axis(const WorldModel& model, WorldState& state, WorldScratch& scr
   return axis.norm() > 0 ? Vec3(axis.normalized()) : axis;
 }
 
+// Whether stage 5 reads the morphogen field: a cell's refresh is due, or a division axis follows
+// a morphogen's gradient (dn follows the nutrient's).
+bool morphogens_read(const CellBiology& bio, std::size_t cells) {
+  for (std::size_t i = 0; i < cells; ++i)
+    if (bio.morphogen_timer[i] == 0 || (bio.axis_pending[i] && bio.choice[i] != GrowthChoice::dn))
+      return true;
+  return false;
+}
+
 }  // namespace
 
 void step(const WorldModel& model, WorldState& state, WorldScratch& scratch) {
@@ -47,7 +56,9 @@ void step(const WorldModel& model, WorldState& state, WorldScratch& scratch) {
   ++state.steps;
   sense(model, state, scratch);
   transfer_energy(model, state, scratch);
-  place_morphogen_emitters(state, scratch);
+  // The emitters are built afresh from the cells each time: on a step that does not read them,
+  // they need not be built.
+  if (morphogens_read(state.biology, state.cell_count())) place_morphogen_emitters(state, scratch);
   write_grn_inputs(model, state, scratch);
   // 6. Physics: contacts, forces, radii, integration, new contacts.
   scratch.physics.step(model.params, state.cells, state.contacts);
