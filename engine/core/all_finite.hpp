@@ -14,6 +14,9 @@ inline bool all_finite(std::span<const double> values) {
   // that field carries into the sign bit: OR-ing (exponent + 1) over the span keeps that carry.
   constexpr std::uint64_t kExponent = 0x7ff0000000000000, kExponentOne = 0x0010000000000000;
   std::uint64_t carried = 0;
+  // Unrolled: a span of whole GRN columns holds hundreds of values, and the loop's own
+  // instructions cost as much as a vector of two.
+#pragma GCC unroll 8
   for (const double v : values)
     carried |= (std::bit_cast<std::uint64_t>(v) & kExponent) + kExponentOne;
   return (carried >> 63) == 0;
