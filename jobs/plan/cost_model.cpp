@@ -182,7 +182,8 @@ CostPlan plan_job(const JobParams& job, int workers, const EvaluationTimeModel& 
     slack_and_populations += 8.0 * dimension * (kArchiveBlockEntries + 2.0 * population) +
                              2.0 * population * kMemberBytes;
   }
-  p.master_memory_bytes = kMasterProcessBytes + all_archives + largest_archive + slack_and_populations;
+  p.master_memory_bytes =
+      kMasterProcessBytes + all_archives + largest_archive + slack_and_populations;
   p.result_bytes = rows_bytes;
   p.checkpoint_bytes = job.output.checkpoints_kept *
                        (static_cast<double>(p.runs) * population * 1000.0 + all_archives);
