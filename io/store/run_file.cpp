@@ -122,12 +122,14 @@ std::string describe_run(const RunSpec& spec) {
 // read. Read, not compared as text: a key added since the file was written takes its default,
 // which keeps the behaviour of the version that wrote it, so a newer benthic still knows an
 // older experiment's runs as its own.
-nlohmann::json comparable_job(const std::string& job_json) {
+// `why` (if given) gets the reader's first issue.
+nlohmann::json comparable_job(const std::string& job_json, std::string* why = nullptr) {
   try {
     nlohmann::json job = nlohmann::json::parse(job_to_json(job_from_json(job_json)));
     job["evolution"].erase("generations");
     return job;
-  } catch (const JobFileError&) {
+  } catch (const JobFileError& e) {
+    if (why) *why = e.issues().empty() ? e.what() : e.issues().front().message();
     return nullptr;
   }
 }
@@ -142,7 +144,11 @@ std::string run_identity_mismatch(const RunFileHeader& header, const RunSpec& ex
     return "belongs to run " + describe_run(found) + " of experiment '" + header.experiment +
            "', not to " + describe_run(expected) + " of experiment '" + experiment +
            "' as experiment.h5 lists it";
-  const nlohmann::json stored = comparable_job(header.job_json);
+  std::string unreadable;
+  const nlohmann::json stored = comparable_job(header.job_json, &unreadable);
+  if (stored.is_null() && !unreadable.empty())
+    return "holds a job this version of benthic cannot read (" + unreadable +
+           "); it was written by benthic " + header.provenance.program_version;
   if (stored.is_null() || stored != comparable_job(job_json))
     return "was made with another job than experiment.h5's (beyond evolution.generations)";
   return "";

@@ -183,9 +183,16 @@ TEST(RunFile, AJobWrittenBeforeAKeyExistedIsTheSameJobAsItsReadingNow) {
   other.evo.evolution.population += 1;
   EXPECT_THAT(run_identity_mismatch(stored, spec, job.experiment.name, job_to_json(other)),
               HasSubstr("another job"));
+  // A newer benthic's key, which this version cannot read, is named with the writer's version.
+  nlohmann::json newer = nlohmann::json::parse(job_to_json(job));
+  newer["world"]["a_key_of_the_future"] = 1;
+  stored.job_json = newer.dump();
+  EXPECT_THAT(run_identity_mismatch(stored, spec, job.experiment.name, job_to_json(job)),
+              AllOf(HasSubstr("cannot read"), HasSubstr("a_key_of_the_future"),
+                    HasSubstr("written by benthic 0.1.0")));
   stored.job_json = "{not json";
   EXPECT_THAT(run_identity_mismatch(stored, spec, job.experiment.name, job_to_json(job)),
-              HasSubstr("another job"));
+              HasSubstr("cannot read"));
 }
 
 TEST(MirroredRunFile, AReaderIsSentToTheMirrorOnlyWhileTheRunFileIsChangingAndTheMirrorIsNot) {
