@@ -139,11 +139,9 @@ CostPlan plan_job(const JobParams& job, int workers, const EvaluationTimeModel& 
   const int generations = job.evo.evolution.generations;
   const double population = job.evo.evolution.population;
   double rows_bytes = 0;
-  std::vector<double> archive_values(runs.size(), 0.0);  // by run, at the end
   for (int g = 0; g < generations; ++g) {
     double generation_cpu = 0, generation_evaluations = 0;
-    for (std::size_t r = 0; r < runs.size(); ++r) {
-      const RunSpec& run = runs[r];
+    for (const RunSpec& run : runs) {
       const double n = evaluations_in_generation(job, run.condition, g);
       generation_evaluations += n;
       generation_cpu += n * times.at(g);
@@ -157,7 +155,6 @@ CostPlan plan_job(const JobParams& job, int workers, const EvaluationTimeModel& 
         const double growth = archive_growth(job, times, run.condition);
         p.master_seconds +=
             population * (growth * g + population) * dimension * MasterCosts{}.per_novelty_value;
-        archive_values[r] += growth * dimension;
       }
     }
     p.evaluations += generation_evaluations;
@@ -174,11 +171,15 @@ CostPlan plan_job(const JobParams& job, int workers, const EvaluationTimeModel& 
   // its parents and children and their genomes, and while it writes a checkpoint one more copy
   // of that run's archive: the largest counts (measured in docs/mpi-farm.md, "Sizing a job").
   double all_archives = 0, largest_archive = 0, slack_and_populations = 0;
-  for (std::size_t r = 0; r < runs.size(); ++r) {
+  for (const RunSpec& run : runs) {
     const double dimension =
-        static_cast<double>(stored_descriptor_dimension(runs[r].condition, job.world.descriptors));
-    all_archives += 8.0 * archive_values[r];
-    largest_archive = std::max(largest_archive, 8.0 * archive_values[r]);
+        static_cast<double>(stored_descriptor_dimension(run.condition, job.world.descriptors));
+    const double archive_bytes =
+        parse_condition(run.condition, job.evo.novelty).uses_novelty()
+            ? 8.0 * dimension * archive_growth(job, times, run.condition) * generations
+            : 0.0;
+    all_archives += archive_bytes;
+    largest_archive = std::max(largest_archive, archive_bytes);
     slack_and_populations += 8.0 * dimension * (kArchiveBlockEntries + 2.0 * population) +
                              2.0 * population * kMemberBytes;
   }
