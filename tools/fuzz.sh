@@ -5,6 +5,8 @@
 # FUZZ_PLAIN=1, the plain mutation loop of the release build. The executions of each target and
 # what it found are appended to BUILD/fuzz-summary.txt; a crash leaves its input in
 # BUILD/tests/fuzz (crash-*, hang-*, or libFuzzer's crash-<sha1>), and the run stops there.
+# A crash of benthic's own reading code in the HDF5 readers' child process is such a crash; an
+# input that crashed libhdf5 there (or hung it) is not: it is kept as isolated-*.h5 and counted.
 # FUZZ_SEED (default 1) seeds the mutations: runs with other seeds explore other inputs, so a
 # long campaign may be made of chunks (FUZZ_SEED=2 tools/fuzz.sh 250000 run_file, ...). The HDF5
 # targets run with BENTHIC_HDF5_READ_SECONDS=2 (a reading child that loops is ended after 2 s,
@@ -30,6 +32,12 @@ dir=$PWD/$build/tests/fuzz
 tests/fuzz/make_corpus.sh "$build/jobs/benthic" "$dir/seeds/hdf5"
 summary=$build/fuzz-summary.txt
 echo "== $(date -u '+%Y-%m-%d %H:%M UTC') $(git rev-parse --short HEAD 2>/dev/null) $preset, $runs runs each, seed $seed" >>"$summary"
+# ", N inputs crashed libhdf5 or hung in the reading child (isolated-*.h5)", or nothing.
+isolated() {
+  n=$(grep -c '^isolated: ' "$1" || true)
+  [ "$n" -gt 0 ] && echo ", $n inputs crashed libhdf5 or hung in the reading child (isolated-*.h5)"
+  return 0
+}
 for t in $targets; do
   # libhdf5 leaks a few blocks on some damaged files (docs/bad-input.md): no leak check there.
   case $t in
@@ -42,11 +50,11 @@ for t in $targets; do
     (cd "$dir" && ASAN_OPTIONS=detect_leaks=$leaks BENTHIC_HDF5_READ_SECONDS=2 ./fuzz_$t -runs="$runs" -seed="$seed" -rss_limit_mb=4096 -timeout=100 -detect_leaks=$leaks -print_final_stats=1 \
       "corpus/$t" "$seeds") >"$log" 2>&1 || { tail -40 "$log"; echo "fuzz_$t: FAILED: a crash, a hang or an error (see $log)" | tee -a "$summary"; exit 1; }
     line=$(grep -E '^Done [0-9]+ runs' "$log" | tail -1)
-    echo "fuzz_$t: $line" | tee -a "$summary"
+    echo "fuzz_$t: $line$(isolated "$log")" | tee -a "$summary"
   else
     # shellcheck disable=SC2086 # $cap is a list of options
     (cd "$dir" && BENTHIC_HDF5_READ_SECONDS=2 ./fuzz_$t --runs "$runs" --seed "$seed" $cap "$seeds") >"$log" 2>&1 ||
       { tail -20 "$log"; echo "fuzz_$t: FAILED: a crash, a hang or an error (see $log)" | tee -a "$summary"; exit 1; }
-    tail -1 "$log" | tee -a "$summary"
+    echo "$(tail -1 "$log")$(isolated "$log")" | tee -a "$summary"
   fi
 done

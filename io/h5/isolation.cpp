@@ -13,6 +13,7 @@
 #include <cstring>
 #include <string>
 
+#include "io/h5/crash_site.hpp"
 #include "io/h5/store_error.hpp"
 
 namespace benthic::h5 {
@@ -58,22 +59,24 @@ void survive_reading(const std::filesystem::path& file, const std::function<void
     const int keep = ends[1];
     if (keep > 3) ::close_range(3, static_cast<unsigned>(keep) - 1, 0);
     ::close_range(static_cast<unsigned>(keep) + 1, ~0u, 0);
-    // A crash ends the child as the signal does, whatever handlers the parent has.
-    for (const int signal : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::signal(signal, SIG_DFL);
+    // A crash ends the child as the signal does, whatever handlers the parent has, after its
+    // stack has gone to the parent (io/h5/crash_site.hpp).
+    const int report = report_crash_site_to(keep);
     char outcome = 'r';
     try {
       read();
     } catch (...) {
       outcome = 't';
     }
-    const ssize_t written = ::write(ends[1], &outcome, 1);
+    const ssize_t written = ::write(report, &outcome, 1);
     (void)written;
     ::_exit(0);
   }
   ::close(ends[1]);
-  // The child's one byte says it finished; end of file without it, that it died.
-  char outcome = 0;
-  bool finished = false, timed_out = false;
+  // The child's one byte says it finished; kCrashReportTag and its stack, that it crashed; end of
+  // file without either, that it died otherwise (killed, or a sanitizer's exit).
+  std::string report;
+  bool timed_out = false;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   for (;;) {
     const double left =
@@ -86,27 +89,45 @@ void survive_reading(const std::filesystem::path& file, const std::function<void
     const int ready = ::poll(&wait, 1, static_cast<int>(left * 1000) + 1);
     if (ready < 0 && errno == EINTR) continue;
     if (ready <= 0) continue;
-    const ssize_t n = ::read(ends[0], &outcome, 1);
+    char buffer[4096];
+    const ssize_t n = ::read(ends[0], buffer, sizeof buffer);
     if (n < 0 && errno == EINTR) continue;
-    finished = n == 1;
-    break;
+    if (n <= 0) break;
+    report.append(buffer, static_cast<std::size_t>(n));
+    if (report[0] != kCrashReportTag) break;  // a finished read's one byte
   }
   ::close(ends[0]);
   if (timed_out) ::kill(pid, SIGKILL);
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
+  const bool finished = !report.empty() && report[0] != kCrashReportTag;
   if (finished) return;
   if (timed_out)
-    throw StoreError(file, "",
-                     "damaged HDF5 file: the HDF5 library did not finish reading it in " +
-                         std::to_string(static_cast<int>(seconds)) + " s");
+    throw IsolatedReadError(file, IsolatedReadError::Ending::hung,
+                            "damaged HDF5 file: the HDF5 library did not finish reading it in " +
+                                std::to_string(static_cast<int>(seconds)) + " s");
   const std::string how = WIFSIGNALED(status)
                               ? std::string(strsignal(WTERMSIG(status)))
                               : "exit status " + std::to_string(WEXITSTATUS(status));
-  throw StoreError(file, "",
-                   "damaged HDF5 file: reading it crashed the HDF5 library (" + how +
-                       ", in a child process that only read it)");
+  const CrashSite site = report.empty() ? CrashSite{} : crash_site_of(report.substr(1));
+  switch (site.where) {
+    case CrashSite::Where::hdf5_library:
+      throw IsolatedReadError(file, IsolatedReadError::Ending::library_crashed,
+                              "damaged HDF5 file: reading it crashed the HDF5 library (" + how +
+                                  " in " + site.frame + ", in a child process that only read it)");
+    case CrashSite::Where::benthic:
+      throw IsolatedReadError(
+          file, IsolatedReadError::Ending::benthic_crashed,
+          "reading it crashed benthic's own reading code (" + how + " in " + site.frame +
+              ", in a child process that only read it): a bug of benthic, not of the file; please "
+              "report it with the file");
+    case CrashSite::Where::unknown:
+      break;
+  }
+  throw IsolatedReadError(
+      file, IsolatedReadError::Ending::died,
+      "damaged HDF5 file: the child process reading it died (" + how + ", where is not known)");
 }
 
 }  // namespace benthic::h5

@@ -8,8 +8,30 @@
 
 #include <filesystem>
 #include <functional>
+#include <string>
+
+#include "io/h5/store_error.hpp"
 
 namespace benthic::h5 {
+
+// What survive_reading throws when the child did not finish: a StoreError, with how it ended
+// (io/h5/crash_site.hpp tells the library's crashes from benthic's own; the fuzz targets count
+// a crash in benthic's code as a crash of theirs, and keep the others' inputs apart).
+class IsolatedReadError : public StoreError {
+ public:
+  enum class Ending {
+    library_crashed,  // in the HDF5 library: the file is damaged
+    benthic_crashed,  // in benthic's own reading code: a bug
+    died,             // killed, or a sanitizer's exit: where is not known
+    hung,             // did not finish in time (then killed)
+  };
+  IsolatedReadError(const std::filesystem::path& file, Ending ending, const std::string& problem)
+      : StoreError(file, "", problem), ending_(ending) {}
+  Ending ending() const { return ending_; }
+
+ private:
+  Ending ending_;
+};
 
 inline constexpr double kBaseReadSeconds = 60;
 
@@ -20,13 +42,14 @@ double base_read_seconds();
 
 // Runs `read` in a forked child process. Returns when the child finished `read` (whether it
 // returned or threw: the caller's own read then gives the same result or the same error);
-// throws StoreError(file, "", "damaged HDF5 file: reading it crashed the HDF5 library (...)")
-// when the child died, or did not finish within `seconds` (then it is killed). The child writes
-// nothing, holds none of the parent's descriptors (a directory lock would outlive the parent), dies
-// with the parent and leaves with _exit. `seconds` 0 (the default): 60 s plus one per 5 MB of the
-// file, far more than a whole file takes to read, and short enough for a user waiting on a file
-// that makes the library loop (fuzzing found a trajectory whose damaged global heap does).
-// The environment variable BENTHIC_HDF5_READ_SECONDS replaces the 60 s (base_read_seconds).
+// throws IsolatedReadError(file, "damaged HDF5 file: reading it crashed the HDF5 library (SIGNAL
+// in FRAME, ...)") when the child died in the library (another message when it died in benthic's
+// code or where is not known), or did not finish within `seconds` (then it is killed). The child
+// writes nothing, holds none of the parent's descriptors (a directory lock would outlive the
+// parent), dies with the parent and leaves with _exit. `seconds` 0 (the default): 60 s plus one per
+// 5 MB of the file, far more than a whole file takes to read, and short enough for a user waiting
+// on a file that makes the library loop (fuzzing found a trajectory whose damaged global heap
+// does). The environment variable BENTHIC_HDF5_READ_SECONDS replaces the 60 s (base_read_seconds).
 void survive_reading(const std::filesystem::path& file, const std::function<void()>& read,
                      double seconds = 0);
 

@@ -4,13 +4,22 @@
 // stores), trajectory. The bytes are written to a file first: the readers take paths, as the
 // commands do. A damaged file must be a StoreError (or the job's JobFileError, or a stored
 // genome's GenomeFileError), never a crash.
+//
+// The readers run the library in a child process first (io/h5/isolation.hpp), so a crash there
+// is a StoreError here, as it is for a user. The child says where it crashed: in benthic's own
+// reading code it is a crash of this target (the input is kept as the driver keeps a crash's);
+// in libhdf5 (fuzzing found such files), or where is not known, or a read that hung, the input
+// is kept apart as isolated-READER-ENDING-HASH.h5 in the working directory, with a line on
+// stderr naming the frame, and the run goes on.
 #include <unistd.h>
 
+#include <cinttypes>
 #include <cstdio>
 #include <filesystem>
 #include <string>
 
 #include "io/genome/genome_file.hpp"
+#include "io/h5/isolation.hpp"
 #include "io/h5/store_error.hpp"
 #include "io/job/job_errors.hpp"
 #include "io/job/job_file.hpp"
@@ -64,6 +73,26 @@ void read_as_trajectory(const std::filesystem::path& path) {
   benthic::read_trajectory(path);
 }
 
+// The input that crashed or hung the reading child, kept under a name made of its content (the
+// same input found twice is one file).
+void keep_isolated_input(const std::uint8_t* data, std::size_t size,
+                         const benthic::h5::IsolatedReadError& error) {
+  std::uint64_t hash = 14695981039346656037ull;  // FNV-1a
+  for (std::size_t i = 0; i < size; ++i) hash = (hash ^ data[i]) * 1099511628211ull;
+  using Ending = benthic::h5::IsolatedReadError::Ending;
+  const char* ending = error.ending() == Ending::library_crashed ? "hdf5-crashed"
+                       : error.ending() == Ending::hung          ? "hung"
+                                                                 : "died";
+  char name[128];
+  std::snprintf(name, sizeof name, "isolated-%s-%s-%016" PRIx64 ".h5", BENTHIC_FUZZ_READER, ending,
+                hash);
+  if (std::FILE* out = std::fopen(name, "wb")) {
+    if (size > 0) std::fwrite(data, 1, size, out);
+    std::fclose(out);
+  }
+  std::fprintf(stderr, "isolated: %s (%s)\n", name, error.problem().c_str());
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -80,6 +109,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (reader == "checkpoint") read_as_checkpoint(path);
     if (reader == "experiment_file") read_as_experiment_file(path);
     if (reader == "trajectory") read_as_trajectory(path);
+  } catch (const benthic::h5::IsolatedReadError& error) {
+    if (error.ending() == benthic::h5::IsolatedReadError::Ending::benthic_crashed) {
+      std::fprintf(stderr, "%s\n", error.what());
+      std::abort();  // benthic's own code crashed on this input: a crash of this target
+    }
+    keep_isolated_input(data, size, error);
   } catch (const benthic::StoreError&) {
   } catch (const benthic::JobFileError&) {
   } catch (const benthic::GenomeFileError&) {

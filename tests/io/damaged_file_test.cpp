@@ -3,15 +3,17 @@
 // copy out of bounds (others, e.g. a checkpoint whose dense link storage made H5Literate free a
 // wild pointer, crash only after other reads). Read directly it ends the process with SIGSEGV; the
 // readers read them in a child process first (io/h5/isolation.hpp) and refuse them with a
-// StoreError.
+// StoreError naming the frame where the child crashed (io/h5/crash_site.hpp).
 #include <fcntl.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
 
+#include "io/h5/crash_site.hpp"
 #include "io/h5/isolation.hpp"
 #include "io/store/experiment_file.hpp"
 #include "io/store/trajectory_file.hpp"
@@ -28,7 +30,50 @@ const std::filesystem::path kDamaged =
 TEST(DamagedFiles, AnExperimentFileThatCrashesTheHdf5LibraryIsAStoreError) {
   const std::string error =
       test::store_error_of([] { read_experiment_file(kDamaged / "experiment-crashes-hdf5.h5"); });
-  EXPECT_THAT(error, HasSubstr("damaged HDF5 file: reading it crashed the HDF5 library"));
+  EXPECT_THAT(error, HasSubstr("damaged HDF5 file: reading it crashed the HDF5 library ("));
+  // The child names the frame: inside libhdf5, not benthic's code.
+  EXPECT_THAT(error, HasSubstr(" in libhdf5"));
+}
+
+// A crash in benthic's own code in the child is not blamed on the file or the library (before,
+// every crash was "reading it crashed the HDF5 library", and the fuzz targets could not see a
+// crash of benthic's readers at all).
+void crash_in_benthic() {
+  volatile int* nowhere = nullptr;
+  *nowhere = 1;
+}
+
+TEST(DamagedFiles, ACrashInBenthicsOwnCodeIsNamedAsABugOfBenthic) {
+  try {
+    h5::survive_reading("x.h5", [] { crash_in_benthic(); });
+    FAIL() << "no error";
+  } catch (const h5::IsolatedReadError& error) {
+    EXPECT_EQ(error.ending(), h5::IsolatedReadError::Ending::benthic_crashed);
+    EXPECT_THAT(
+        error.what(),
+        HasSubstr("x.h5: reading it crashed benthic's own reading code (Segmentation fault in "));
+    EXPECT_THAT(error.what(), HasSubstr("a bug of benthic, not of the file"));
+  }
+  EXPECT_THAT(test::store_error_of([] { h5::survive_reading("x.h5", [] { std::abort(); }); }),
+              HasSubstr("x.h5: reading it crashed benthic's own reading code (Aborted in "));
+}
+
+TEST(DamagedFiles, TheCrashSiteIsTheFirstFrameOutsideTheRuntime) {
+  const std::string handler =
+      "./benthic(+0x1234)[0x55]\n/lib/x86_64-linux-gnu/libc.so.6(+0x3bfd0)[0x7f]\n";
+  const h5::CrashSite library =
+      h5::crash_site_of(handler +
+                        "/lib/x86_64-linux-gnu/libc.so.6(free+0x1a)[0x7f1]\n"
+                        "/lib/x86_64-linux-gnu/libhdf5_serial.so.103(H5MM_xfree+0x1e)[0x7f2]\n"
+                        "./benthic(_ZN7benthic12read_somethingEv+0x10)[0x56]\n");
+  EXPECT_EQ(library.where, h5::CrashSite::Where::hdf5_library);
+  EXPECT_EQ(library.frame, "libhdf5_serial.so.103(H5MM_xfree+0x1e)");
+  const h5::CrashSite ours = h5::crash_site_of(
+      handler + "/lib/x86_64-linux-gnu/libstdc++.so.6(+0x9a)[0x7f3]\n./benthic(+0x99)[0x57]\n");
+  EXPECT_EQ(ours.where, h5::CrashSite::Where::benthic);
+  EXPECT_EQ(ours.frame, "benthic(+0x99)");
+  EXPECT_EQ(h5::crash_site_of("").where, h5::CrashSite::Where::unknown);
+  EXPECT_EQ(h5::crash_site_of(handler).where, h5::CrashSite::Where::unknown);
 }
 
 TEST(DamagedFiles, AReadThatOnlyThrowsIsLeftToTheCaller) {
@@ -38,8 +83,10 @@ TEST(DamagedFiles, AReadThatOnlyThrowsIsLeftToTheCaller) {
     throw StoreError("x.h5", "", "bad");
   }));
   EXPECT_EQ(calls, 0);
-  EXPECT_THAT(test::store_error_of([] { h5::survive_reading("x.h5", [] { std::abort(); }); }),
-              HasSubstr("x.h5: damaged HDF5 file: reading it crashed the HDF5 library (Aborted"));
+  EXPECT_THAT(
+      test::store_error_of([] { h5::survive_reading("x.h5", [] { ::_exit(3); }); }),
+      HasSubstr("x.h5: damaged HDF5 file: the child process reading it died (exit status 3, "
+                "where is not known)"));
   EXPECT_THAT(test::store_error_of([] {
                 h5::survive_reading(
                     "x.h5", [] { ::pause(); }, 0.2);
@@ -83,8 +130,13 @@ TEST(DamagedFiles, TheReadingChildHoldsNoneOfTheParentsDescriptors) {
   test::TempDirectory here;
   const int fd = ::open((here / "lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   ASSERT_GE(fd, 0);
-  EXPECT_NO_THROW(h5::survive_reading("x.h5", [fd] {
-    if (::fcntl(fd, F_GETFD) != -1) std::abort();  // still open in the child
+  struct stat lock {};
+  ASSERT_EQ(::fstat(fd, &lock), 0);
+  // The child may reuse the number (its report pipe moves to descriptor 3), not hold the file.
+  EXPECT_NO_THROW(h5::survive_reading("x.h5", [fd, lock] {
+    struct stat held {};
+    if (::fstat(fd, &held) == 0 && held.st_ino == lock.st_ino && held.st_dev == lock.st_dev)
+      std::abort();  // still open in the child
   }));
   ::close(fd);
 }

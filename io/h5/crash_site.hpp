@@ -1,0 +1,34 @@
+// Where a reading child crashed (io/h5/isolation.hpp): in the HDF5 library, which damaged files
+// are known to crash (Debian 12's libhdf5 1.10.8), or in benthic's own reading code, which no
+// file may crash. The child's signal handler writes its stack, as backtrace_symbols_fd prints it,
+// to the pipe its parent reads; the parent names the first frame that is not the C or C++
+// runtime's (free, abort, memcpy are where a crash shows, not where it is made).
+#pragma once
+
+#include <string>
+
+namespace benthic::h5 {
+
+// The byte a crashing child writes before its stack: the parent tells it from the byte of a
+// finished read.
+inline constexpr char kCrashReportTag = 'c';
+
+// In a child process about to read: on SIGSEGV, SIGBUS, SIGFPE, SIGILL or SIGABRT, write
+// kCrashReportTag and the stack to `fd`, then die of the signal as before. Runs on its own
+// stack (a stack overflow is reported too); loads what backtrace needs first, so the handler
+// allocates nothing. `fd` is moved to a fixed descriptor: returns the one to write to from now on.
+int report_crash_site_to(int fd);
+
+struct CrashSite {
+  enum class Where { hdf5_library, benthic, unknown };
+  Where where = Where::unknown;
+  std::string
+      frame;  // the frame as backtrace printed it, e.g. "libhdf5_serial.so.103(H5MM_xfree+0x1e)"
+};
+
+// The frame that decides, from the text report_crash_site_to wrote after its tag: skips the
+// handler's own two frames (the handler, the signal trampoline) and then the runtime's (libc,
+// libm, libstdc++, libgcc_s). `unknown` when nothing is left (an empty or cut report).
+CrashSite crash_site_of(const std::string& stack);
+
+}  // namespace benthic::h5
