@@ -47,7 +47,7 @@ for t in $targets; do
   log=$dir/fuzz_$t-seed$seed.log
   if [ $preset = fuzz ]; then
     mkdir -p "$dir/corpus/$t"
-    (cd "$dir" && ASAN_OPTIONS=detect_leaks=$leaks BENTHIC_HDF5_READ_SECONDS=2 ./fuzz_$t -runs="$runs" -seed="$seed" -rss_limit_mb=4096 -timeout=100 -detect_leaks=$leaks -print_final_stats=1 \
+    (cd "$dir" && ASAN_OPTIONS=detect_leaks=$leaks:abort_on_error=1 BENTHIC_HDF5_READ_SECONDS=2 ./fuzz_$t -runs="$runs" -seed="$seed" -rss_limit_mb=4096 -timeout=100 -detect_leaks=$leaks -print_final_stats=1 \
       "corpus/$t" "$seeds") >"$log" 2>&1 || { tail -40 "$log"; echo "fuzz_$t: FAILED: a crash, a hang or an error (see $log)" | tee -a "$summary"; exit 1; }
     line=$(grep -E '^Done [0-9]+ runs' "$log" | tail -1)
     echo "fuzz_$t: $line$(isolated "$log")" | tee -a "$summary"

@@ -29,7 +29,10 @@ extern "C" void write_crash_site(int signal) {
 bool is_runtime(const std::string& frame) {
   const std::size_t slash = frame.rfind('/', frame.find('('));
   const std::string object = frame.substr(slash == std::string::npos ? 0 : slash + 1);
-  for (const char* runtime : {"libc.so", "libm.so", "libstdc++.so", "libgcc_s.so", "ld-linux"})
+  // The sanitizers' runtimes too: under ASan a bad free or copy in libhdf5 shows first in its
+  // interceptor (with ASAN_OPTIONS=abort_on_error=1 its report ends in SIGABRT, not exit 1).
+  for (const char* runtime : {"libc.so", "libm.so", "libstdc++.so", "libgcc_s.so", "ld-linux",
+                              "libasan.so", "libubsan.so", "liblsan.so", "linux-vdso"})
     if (object.rfind(runtime, 0) == 0) return true;
   return false;
 }

@@ -68,10 +68,11 @@ foreach(target ${fuzz_text_targets} ${fuzz_hdf5_targets})
   if(target IN_LIST fuzz_hdf5_targets)
     set_tests_properties(fuzz_${target} PROPERTIES FIXTURES_REQUIRED fuzz_corpus)
     # A reading child gets 2 s, not 60 (io/h5/isolation.hpp): the inputs on which libhdf5 loops
-    # then cost 2 s each.
+    # then cost 2 s each. Under ASan, abort_on_error: a report in the reading child then ends in
+    # SIGABRT, whose handler names the frame (io/h5/crash_site.hpp), not in a bare exit status.
     if(BENTHIC_FUZZ OR BENTHIC_SANITIZE)
       set_tests_properties(fuzz_${target} PROPERTIES ENVIRONMENT
-                                                     "ASAN_OPTIONS=detect_leaks=0;BENTHIC_HDF5_READ_SECONDS=2")
+                                                     "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1;BENTHIC_HDF5_READ_SECONDS=2")
     else()
       set_tests_properties(fuzz_${target} PROPERTIES ENVIRONMENT "BENTHIC_HDF5_READ_SECONDS=2")
     endif()
