@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <limits>
 
 #include "io/h5/crash_site.hpp"
 #include "io/h5/isolation.hpp"
@@ -56,6 +57,20 @@ TEST(DamagedFiles, ACrashInBenthicsOwnCodeIsNamedAsABugOfBenthic) {
   }
   EXPECT_THAT(test::store_error_of([] { h5::survive_reading("x.h5", [] { std::abort(); }); }),
               HasSubstr("x.h5: reading it crashed benthic's own reading code (Aborted in "));
+}
+
+// Deep enough to overflow any stack: the report's handler runs on a stack of its own.
+[[gnu::noinline]] int recurse_without_end(int depth) {
+  if (depth == std::numeric_limits<int>::max()) return 0;  // never: the stack ends long before
+  volatile char frame[512];
+  frame[depth % 512] = static_cast<char>(depth);
+  return recurse_without_end(depth + 1) + frame[(depth * 7) % 512];
+}
+
+TEST(DamagedFiles, AStackOverflowInTheChildIsReportedWithItsFrame) {
+  EXPECT_THAT(
+      test::store_error_of([] { h5::survive_reading("x.h5", [] { recurse_without_end(0); }); }),
+      HasSubstr("x.h5: reading it crashed benthic's own reading code (Segmentation fault in "));
 }
 
 TEST(DamagedFiles, TheCrashSiteIsTheFirstFrameOutsideTheRuntime) {
