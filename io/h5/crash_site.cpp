@@ -85,8 +85,11 @@ CrashSite crash_site_of(const std::string& stack) {
   for (std::size_t i = 2; i < frames.size(); ++i) {
     if (is_runtime(frames[i])) continue;
     const std::string frame = short_frame(frames[i]);
+    // By its object, or, for an HDF5 linked into the program (a static build), by its symbol's
+    // H5 prefix (a stripped static build shows no symbols: its crashes read as benthic's).
     const bool library = frame.rfind("libhdf5", 0) == 0 || frame.rfind("libsz", 0) == 0 ||
-                         frame.rfind("libz.so", 0) == 0 || frame.rfind("libaec", 0) == 0;
+                         frame.rfind("libz.so", 0) == 0 || frame.rfind("libaec", 0) == 0 ||
+                         frame.find("(H5") != std::string::npos;
     return {library ? CrashSite::Where::hdf5_library : CrashSite::Where::benthic, frame};
   }
   return {};

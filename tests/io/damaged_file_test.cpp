@@ -87,6 +87,10 @@ TEST(DamagedFiles, TheCrashSiteIsTheFirstFrameOutsideTheRuntime) {
       handler + "/lib/x86_64-linux-gnu/libstdc++.so.6(+0x9a)[0x7f3]\n./benthic(+0x99)[0x57]\n");
   EXPECT_EQ(ours.where, h5::CrashSite::Where::benthic);
   EXPECT_EQ(ours.frame, "benthic(+0x99)");
+  const h5::CrashSite linked_in =
+      h5::crash_site_of(handler + "/opt/bin/benthic(H5HG_read+0x3c)[0x58]\n");
+  EXPECT_EQ(linked_in.where, h5::CrashSite::Where::hdf5_library);
+  EXPECT_EQ(linked_in.frame, "benthic(H5HG_read+0x3c)");
   EXPECT_EQ(h5::crash_site_of("").where, h5::CrashSite::Where::unknown);
   EXPECT_EQ(h5::crash_site_of(handler).where, h5::CrashSite::Where::unknown);
 }
