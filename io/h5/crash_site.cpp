@@ -4,7 +4,6 @@
 #include <signal.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <sstream>
 #include <vector>
 
@@ -26,14 +25,13 @@ extern "C" void write_crash_site(int signal) {
   ::raise(signal);
 }
 
+// `frame` as short_frame shows it: whose it is, by the object's name.
 bool is_runtime(const std::string& frame) {
-  const std::size_t slash = frame.rfind('/', frame.find('('));
-  const std::string object = frame.substr(slash == std::string::npos ? 0 : slash + 1);
   // The sanitizers' runtimes too: under ASan a bad free or copy in libhdf5 shows first in its
   // interceptor (with ASAN_OPTIONS=abort_on_error=1 its report ends in SIGABRT, not exit 1).
   for (const char* runtime : {"libc.so", "libm.so", "libstdc++.so", "libgcc_s.so", "ld-linux",
                               "libasan.so", "libubsan.so", "liblsan.so", "linux-vdso"})
-    if (object.rfind(runtime, 0) == 0) return true;
+    if (frame.rfind(runtime, 0) == 0) return true;
   return false;
 }
 
@@ -83,8 +81,8 @@ CrashSite crash_site_of(const std::string& stack) {
     if (!line.empty()) frames.push_back(line);
   // The handler and the signal trampoline come first.
   for (std::size_t i = 2; i < frames.size(); ++i) {
-    if (is_runtime(frames[i])) continue;
     const std::string frame = short_frame(frames[i]);
+    if (is_runtime(frame)) continue;
     // By its object, or, for an HDF5 linked into the program (a static build), by its symbol's
     // H5 prefix (a stripped static build shows no symbols: its crashes read as benthic's).
     const bool library = frame.rfind("libhdf5", 0) == 0 || frame.rfind("libsz", 0) == 0 ||
