@@ -11,6 +11,7 @@
 # long campaign may be made of chunks (FUZZ_SEED=2 tools/fuzz.sh 250000 run_file, ...). The HDF5
 # targets run with BENTHIC_HDF5_READ_SECONDS=2 (a reading child that loops is ended after 2 s,
 # not 60) and, in the plain driver, a 256 MiB data cap (--memory-mb; docs/bad-input.md).
+# A campaign of many chunks that survives stops: tools/fuzz-campaign.sh.
 #   tools/fuzz.sh [RUNS] [TARGET...]      targets: job_file genome run_file checkpoint
 #                                                   experiment_file trajectory
 set -eu
@@ -24,12 +25,18 @@ else
   preset=release
 fi
 build=build/$preset
-cmake --preset $preset >/dev/null
-fuzz_targets=""
-for t in $targets; do fuzz_targets="$fuzz_targets fuzz_$t"; done
-cmake --build --preset $preset -j "${JOBS:-$(nproc)}" --target benthic $fuzz_targets
 dir=$PWD/$build/tests/fuzz
-tests/fuzz/make_corpus.sh "$build/jobs/benthic" "$dir/seeds/hdf5"
+# FUZZ_NO_BUILD=1: the targets and seeds are made already; FUZZ_BUILD_ONLY=1: only make them
+# (tools/fuzz-campaign.sh makes them once for its lanes, which must not rebuild them under each
+# other).
+if [ "${FUZZ_NO_BUILD:-0}" != 1 ]; then
+  cmake --preset $preset >/dev/null
+  fuzz_targets=""
+  for t in $targets; do fuzz_targets="$fuzz_targets fuzz_$t"; done
+  cmake --build --preset $preset -j "${JOBS:-$(nproc)}" --target benthic $fuzz_targets
+  tests/fuzz/make_corpus.sh "$build/jobs/benthic" "$dir/seeds/hdf5"
+fi
+[ "${FUZZ_BUILD_ONLY:-0}" = 1 ] && exit 0
 summary=$build/fuzz-summary.txt
 echo "== $(date -u '+%Y-%m-%d %H:%M UTC') $(git rev-parse --short HEAD 2>/dev/null) $preset, $runs runs each, seed $seed" >>"$summary"
 # ", N inputs crashed libhdf5 or hung in the reading child (isolated-*.h5)", or nothing.
