@@ -6,7 +6,8 @@
 # what it found are appended to BUILD/fuzz-summary.txt; a crash leaves its input in
 # BUILD/tests/fuzz (crash-*, hang-*, or libFuzzer's crash-<sha1>), and the run stops there.
 # A crash of benthic's own reading code in the HDF5 readers' child process is such a crash; an
-# input that crashed libhdf5 there (or hung it) is not: it is kept as isolated-*.h5 and counted.
+# input that crashed libhdf5 there (or hung it, or killed the child without a stack) is not: it is
+# kept as isolated-*.h5 and counted.
 # FUZZ_SEED (default 1) seeds the mutations: runs with other seeds explore other inputs, so a
 # long campaign may be made of chunks (FUZZ_SEED=2 tools/fuzz.sh 250000 run_file, ...). The HDF5
 # targets run with BENTHIC_HDF5_READ_SECONDS=2 (a reading child that loops is ended after 2 s,
@@ -39,10 +40,10 @@ fi
 [ "${FUZZ_BUILD_ONLY:-0}" = 1 ] && exit 0
 summary=$build/fuzz-summary.txt
 echo "== $(date -u '+%Y-%m-%d %H:%M UTC') $(git rev-parse --short HEAD 2>/dev/null) $preset, $runs runs each, seed $seed" >>"$summary"
-# ", N inputs crashed libhdf5 or hung in the reading child (isolated-*.h5)", or nothing.
+# ", N inputs crashed libhdf5, hung or died in the reading child (isolated-*.h5)", or nothing.
 isolated() {
   n=$(grep -c '^isolated: ' "$1" || true)
-  [ "$n" -gt 0 ] && echo ", $n inputs crashed libhdf5 or hung in the reading child (isolated-*.h5)"
+  [ "$n" -gt 0 ] && echo ", $n inputs crashed libhdf5, hung or died in the reading child (isolated-*.h5)"
   return 0
 }
 for t in $targets; do

@@ -22,13 +22,15 @@ int report_crash_site_to(int fd);
 struct CrashSite {
   enum class Where { hdf5_library, benthic, unknown };
   Where where = Where::unknown;
-  std::string
-      frame;  // the frame as backtrace printed it, e.g. "libhdf5_serial.so.103(H5MM_xfree+0x1e)"
+  // The frame as backtrace printed it, without its path and address, e.g.
+  // "libhdf5_serial.so.103(H5MM_xfree+0x1e)".
+  std::string frame;
 };
 
 // The frame that decides, from the text report_crash_site_to wrote after its tag: skips the
-// handler's own two frames (the handler, the signal trampoline) and then the runtime's (libc,
-// libm, libstdc++, libgcc_s). `unknown` when nothing is left (an empty or cut report).
+// handler's own two frames (the handler, the signal trampoline) and then the runtimes' (libc,
+// libm, libstdc++, libgcc_s, the sanitizers'). `unknown` when nothing is left (an empty or cut
+// report).
 CrashSite crash_site_of(const std::string& stack);
 
 }  // namespace benthic::h5

@@ -76,6 +76,7 @@ void survive_reading(const std::filesystem::path& file, const std::function<void
   // The child's one byte says it finished; kCrashReportTag and its stack, that it crashed; end of
   // file without either, that it died otherwise (killed, or a sanitizer's exit).
   std::string report;
+  const auto finished = [&report] { return !report.empty() && report[0] != kCrashReportTag; };
   bool timed_out = false;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   for (;;) {
@@ -94,15 +95,14 @@ void survive_reading(const std::filesystem::path& file, const std::function<void
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) break;
     report.append(buffer, static_cast<std::size_t>(n));
-    if (report[0] != kCrashReportTag) break;  // a finished read's one byte
+    if (finished()) break;  // its one byte: nothing follows
   }
   ::close(ends[0]);
   if (timed_out) ::kill(pid, SIGKILL);
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
-  const bool finished = !report.empty() && report[0] != kCrashReportTag;
-  if (finished) return;
+  if (finished()) return;
   if (timed_out)
     throw IsolatedReadError(file, IsolatedReadError::Ending::hung,
                             "damaged HDF5 file: the HDF5 library did not finish reading it in " +
