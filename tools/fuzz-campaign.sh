@@ -9,8 +9,60 @@
 #   tools/fuzz-campaign.sh RECORD TARGET:FIRST-LAST...
 #   e.g. tools/fuzz-campaign.sh docs/history/fuzz-campaign.tsv checkpoint:5-12 trajectory:1-20
 # FUZZ_CHUNK: executions per chunk (50000).
+#   tools/fuzz-campaign.sh --table RECORD
+# prints where the campaign stands as the Markdown table of docs/bad-input.md: per target the
+# chunks done, their executions, those attributed (a chunk whose commit says "before" ran
+# before crashes in the reading child were attributed), the inputs isolated in attributed
+# chunks, and what is left for 10^6 attributed executions. A seed recorded twice counts once.
 set -eu
-[ $# -ge 2 ] || { sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
+usage() { sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
+if [ "${1:-}" = --table ]; then
+  [ $# -eq 2 ] || usage
+  awk -F'\t' '
+    # "1 2 3 5 7 8" -> "1-3, 5, 7-8"
+    function ranges(list,   n, v, i, j, k, swap, out) {
+      n = split(list, v, " ")
+      for (i = 1; i <= n; ++i) v[i] += 0
+      for (i = 2; i <= n; ++i) for (j = i; j > 1 && v[j-1] > v[j]; --j) { swap = v[j]; v[j] = v[j-1]; v[j-1] = swap }
+      out = ""
+      for (i = 1; i <= n; i = k + 1) {
+        for (k = i; k < n && v[k+1] == v[k] + 1; ++k) {}
+        out = out (out == "" ? "" : ", ") (k == i ? v[i] : v[i] "-" v[k])
+      }
+      return out == "" ? "none" : out
+    }
+    function thousands(x,   s) {
+      s = sprintf("%d", x)
+      while (s ~ /[0-9][0-9][0-9][0-9]/) sub(/[0-9][0-9][0-9]($|,)/, ",&", s)
+      return s
+    }
+    BEGIN {  # the four HDF5 targets always, in the order of the docs
+      targets = split("run_file checkpoint trajectory experiment_file", order, " ")
+      for (i = 1; i <= targets; ++i) listed[order[i]] = 1
+    }
+    /^#/ || NF < 7 { next }
+    seen[$1 "\t" $2]++ { next }
+    {
+      if (!($1 in listed)) { listed[$1] = 1; order[++targets] = $1 }
+      chunks[$1]++
+      seeds[$1] = seeds[$1] " " $2
+      executions[$1] += $3
+      if ($7 !~ /before/) { attributed[$1] += $3; isolated[$1] += $5 }
+    }
+    END {
+      print "| target | chunks done (seeds) | executions | of them attributed | inputs isolated in attributed chunks | left for 10^6 attributed |"
+      print "|---|---|---|---|---|---|"
+      for (i = 1; i <= targets; ++i) {
+        t = order[i]
+        left = 1000000 - attributed[t]
+        printf "| fuzz_%s | %d (%s) | %s | %s | %s | %s |\n", t, chunks[t], ranges(seeds[t]),
+          thousands(executions[t]), thousands(attributed[t]), thousands(isolated[t]),
+          (left > 0 ? thousands(left) : "0 (done)")
+      }
+    }' "$2"
+  exit 0
+fi
+[ $# -ge 2 ] || usage
 record=$1
 shift
 chunk=${FUZZ_CHUNK:-50000}

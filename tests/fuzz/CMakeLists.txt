@@ -78,3 +78,8 @@ foreach(target ${fuzz_text_targets} ${fuzz_hdf5_targets})
     endif()
   endif()
 endforeach()
+
+# tools/fuzz-campaign.sh --table, the summary docs/bad-input.md shows of the long campaign.
+add_test(NAME fuzz_campaign_table COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_table_test.sh
+                                          ${PROJECT_SOURCE_DIR})
+set_tests_properties(fuzz_campaign_table PROPERTIES LABELS "fuzz" TIMEOUT 60)
