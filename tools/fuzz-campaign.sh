@@ -4,6 +4,8 @@
 # `tools/fuzz.sh CHUNK TARGET` with the plain driver of the release build and FUZZ_SEED=SEED,
 # under nice -n 19; a chunk that RECORD lists already is skipped, a finished one appends a line:
 #   target <TAB> seed <TAB> executions <TAB> seconds <TAB> inputs isolated <TAB> commit <TAB> end (UTC)
+#   <TAB> heap damage (H/N: of the N inputs on which the allocator found the heap damaged, H were
+#   in libhdf5 when read again under AddressSanitizer; "-" before that column existed)
 # A stopped chunk is lost and runs again. A crash stops the lane (its input is in
 # build/release/tests/fuzz). Two cores, two lanes: start it twice with disjoint chunk lists.
 #   tools/fuzz-campaign.sh RECORD TARGET:FIRST-LAST...
@@ -15,7 +17,7 @@
 # before crashes in the reading child were attributed), the inputs isolated in attributed
 # chunks, and what is left for 10^6 attributed executions. A seed recorded twice counts once.
 set -eu
-usage() { sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
+usage() { sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
 if [ "${1:-}" = --table ]; then
   [ $# -eq 2 ] || usage
   awk -F'\t' '
@@ -48,16 +50,17 @@ if [ "${1:-}" = --table ]; then
       seeds[$1] = seeds[$1] " " $2
       executions[$1] += $3
       if ($7 !~ /before/) { attributed[$1] += $3; isolated[$1] += $5 }
+      if (NF >= 8 && split($8, heap, "/") == 2) { heap_in_hdf5[$1] += heap[1]; heap_damaged[$1] += heap[2] }
     }
     END {
-      print "| target | chunks done (seeds) | executions | of them attributed | inputs isolated in attributed chunks | left for 10^6 attributed |"
-      print "|---|---|---|---|---|---|"
+      print "| target | chunks done (seeds) | executions | of them attributed | inputs isolated in attributed chunks | of them heap damage (in libhdf5 under ASan) | left for 10^6 attributed |"
+      print "|---|---|---|---|---|---|---|"
       for (i = 1; i <= targets; ++i) {
         t = order[i]
         left = 1000000 - attributed[t]
-        printf "| fuzz_%s | %d (%s) | %s | %s | %s | %s |\n", t, chunks[t], ranges(seeds[t]),
+        printf "| fuzz_%s | %d (%s) | %s | %s | %s | %d (%d) | %s |\n", t, chunks[t], ranges(seeds[t]),
           thousands(executions[t]), thousands(attributed[t]), thousands(isolated[t]),
-          (left > 0 ? thousands(left) : "0 (done)")
+          heap_damaged[t], heap_in_hdf5[t], (left > 0 ? thousands(left) : "0 (done)")
       }
     }' "$2"
   exit 0
@@ -86,8 +89,10 @@ for range in "$@"; do
     executions=$(echo "$line" | sed -n 's/^[^:]*: \([0-9]*\) executions in \([0-9.]*\) s.*/\1/p')
     seconds=$(echo "$line" | sed -n 's/^[^:]*: \([0-9]*\) executions in \([0-9.]*\) s.*/\2/p')
     isolated=$(echo "$line" | sed -n 's/.*, \([0-9]*\) inputs crashed libhdf5.*/\1/p')
-    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$target" "$seed" "$executions" "$seconds" "${isolated:-0}" \
-      "$commit" "$(date -u '+%Y-%m-%d %H:%M')" >>"$record"
+    heap=$(echo "$line" | sed -n -e 's/.*, \([0-9]*\) heap damage read again under AddressSanitizer: \([0-9]*\) in libhdf5.*/\2\/\1/p' \
+      -e 's/.*, \([0-9]*\) heap damage not triaged.*/?\/\1/p')
+    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$target" "$seed" "$executions" "$seconds" "${isolated:-0}" \
+      "$commit" "$(date -u '+%Y-%m-%d %H:%M')" "${heap:-0/0}" >>"$record"
     echo "$line"
   done
 done

@@ -7,7 +7,11 @@
 # BUILD/tests/fuzz (crash-*, hang-*, or libFuzzer's crash-<sha1>), and the run stops there.
 # A crash of benthic's own reading code in the HDF5 readers' child process is such a crash; an
 # input that crashed libhdf5 there (or hung it, or killed the child without a stack) is not: it is
-# kept as isolated-*.h5 and counted.
+# kept as isolated-*.h5 and counted. An input on which glibc's allocator found the heap damaged
+# (isolated-*-heap-damaged-*.h5) does not say whose code damaged it: the plain driver's inputs of
+# that kind are read again by the AddressSanitizer build of the target (build/debug, made here
+# unless FUZZ_TRIAGE=0), which stops at the bad access itself; one it names benthic's code is a
+# crash.
 # FUZZ_SEED (default 1) seeds the mutations: runs with other seeds explore other inputs, so a
 # long campaign may be made of chunks (FUZZ_SEED=2 tools/fuzz.sh 250000 run_file, ...). The HDF5
 # targets run with BENTHIC_HDF5_READ_SECONDS=2 (a reading child that loops is ended after 2 s,
@@ -36,15 +40,55 @@ if [ "${FUZZ_NO_BUILD:-0}" != 1 ]; then
   for t in $targets; do fuzz_targets="$fuzz_targets fuzz_$t"; done
   cmake --build --preset $preset -j "${JOBS:-$(nproc)}" --target benthic $fuzz_targets
   tests/fuzz/make_corpus.sh "$build/jobs/benthic" "$dir/seeds/hdf5"
+  if [ $preset = release ] && [ "${FUZZ_TRIAGE:-1}" = 1 ]; then
+    hdf5_targets=""
+    for t in $targets; do
+      case $t in job_file | genome) ;; *) hdf5_targets="$hdf5_targets fuzz_$t" ;; esac
+    done
+    if [ -n "$hdf5_targets" ]; then
+      cmake --preset debug >/dev/null
+      cmake --build --preset debug -j "${JOBS:-$(nproc)}" --target $hdf5_targets
+    fi
+  fi
 fi
 [ "${FUZZ_BUILD_ONLY:-0}" = 1 ] && exit 0
 summary=$build/fuzz-summary.txt
 echo "== $(date -u '+%Y-%m-%d %H:%M UTC') $(git rev-parse --short HEAD 2>/dev/null) $preset, $runs runs each, seed $seed" >>"$summary"
-# ", N inputs crashed libhdf5, hung or died in the reading child (isolated-*.h5)", or nothing.
+# ", N inputs crashed libhdf5, damaged the heap, hung or died in the reading child (isolated-*.h5)",
+# or nothing.
 isolated() {
   n=$(grep -c '^isolated: ' "$1" || true)
-  [ "$n" -gt 0 ] && echo ", $n inputs crashed libhdf5, hung or died in the reading child (isolated-*.h5)"
+  [ "$n" -gt 0 ] && echo ", $n inputs crashed libhdf5, damaged the heap, hung or died in the reading child (isolated-*.h5)"
   return 0
+}
+# Reads each heap-damaged input of LOG again with the AddressSanitizer build of target T, in a
+# scratch directory, and sets $triage to the words of the summary line; a read that ends in a
+# crash of benthic's code there stops the run (FAILED). Its output goes to LOG ("asan: ").
+triage_heap_damage() {
+  t=$1 log=$2 triage=""
+  inputs=$(sed -n "s/^isolated: \(isolated-$t-heap-damaged-[0-9a-f]*\.h5\) .*/\1/p" "$log" | sort -u)
+  [ -n "$inputs" ] || return 0
+  n=$(echo "$inputs" | wc -l)
+  asan=$PWD/build/debug/tests/fuzz/fuzz_$t
+  if [ ! -x "$asan" ]; then
+    triage=", $n heap damage not triaged (no $asan)"
+    return 0
+  fi
+  scratch=$dir/asan-triage
+  mkdir -p "$scratch"
+  in_hdf5=0
+  for input in $inputs; do
+    if ! out=$(cd "$scratch" && ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 BENTHIC_HDF5_READ_SECONDS=60 \
+      "$asan" --runs 1 "$dir/$input" 2>&1); then
+      echo "$out" | sed 's/^/asan: /' >>"$log"
+      echo "fuzz_$t: FAILED: under AddressSanitizer $input crashed benthic's own code (see $log)" | tee -a "$summary"
+      exit 1
+    fi
+    echo "$out" | sed 's/^/asan: /' >>"$log"
+    case $out in *"isolated: isolated-$t-hdf5-crashed-"*) in_hdf5=$((in_hdf5 + 1)) ;; esac
+  done
+  rm -rf "$scratch"
+  triage=", $n heap damage read again under AddressSanitizer: $in_hdf5 in libhdf5, $((n - in_hdf5)) not reproduced (kept)"
 }
 for t in $targets; do
   # libhdf5 leaks a few blocks on some damaged files (docs/bad-input.md): no leak check there.
@@ -63,6 +107,8 @@ for t in $targets; do
     # shellcheck disable=SC2086 # $cap is a list of options
     (cd "$dir" && BENTHIC_HDF5_READ_SECONDS=2 ./fuzz_$t --runs "$runs" --seed "$seed" $cap "$seeds") >"$log" 2>&1 ||
       { tail -20 "$log"; echo "fuzz_$t: FAILED: a crash, a hang or an error (see $log)" | tee -a "$summary"; exit 1; }
-    echo "$(tail -1 "$log")$(isolated "$log")" | tee -a "$summary"
+    line="$(tail -1 "$log")$(isolated "$log")"
+    triage_heap_damage "$t" "$log"
+    echo "$line$triage" | tee -a "$summary"
   fi
 done

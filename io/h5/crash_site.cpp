@@ -35,6 +35,23 @@ bool is_runtime(const std::string& frame) {
   return false;
 }
 
+// glibc's allocator by the entry points it exports (its checks, malloc_printerr and
+// _int_free, are not exported and show as bare offsets below them). The sanitizers' interceptors
+// are not in the list: they stop at the bad call itself, so their caller is the culprit.
+bool is_glibc_allocator(const std::string& frame) {
+  if (frame.rfind("libc.so", 0) != 0) return false;
+  const std::size_t open = frame.find('(');
+  const std::size_t end = frame.find_first_of("+)", open);
+  if (open == std::string::npos || end == std::string::npos) return false;
+  const std::string symbol = frame.substr(open + 1, end - open - 1);
+  for (const char* entry :
+       {"malloc", "free", "calloc", "realloc", "cfree", "reallocarray", "memalign", "aligned_alloc",
+        "posix_memalign", "valloc", "pvalloc", "malloc_trim", "__libc_malloc", "__libc_free",
+        "__libc_calloc", "__libc_realloc", "__libc_memalign", "__libc_valloc", "__libc_pvalloc"})
+    if (symbol == entry) return true;
+  return false;
+}
+
 // "/lib/x86_64-linux-gnu/libhdf5_serial.so.103(H5MM_xfree+0x1e)[0x7f...]" ->
 // "libhdf5_serial.so.103(H5MM_xfree+0x1e)": the object's name and the symbol, no addresses.
 std::string short_frame(const std::string& frame) {
@@ -80,15 +97,20 @@ CrashSite crash_site_of(const std::string& stack) {
   for (std::string line; std::getline(lines, line);)
     if (!line.empty()) frames.push_back(line);
   // The handler and the signal trampoline come first.
+  std::string allocator_frame;
   for (std::size_t i = 2; i < frames.size(); ++i) {
     const std::string frame = short_frame(frames[i]);
-    if (is_runtime(frame)) continue;
+    if (is_runtime(frame)) {
+      if (allocator_frame.empty() && is_glibc_allocator(frame)) allocator_frame = frame;
+      continue;
+    }
+    if (!allocator_frame.empty()) return {CrashSite::Where::allocator, frame, allocator_frame};
     // By its object, or, for an HDF5 linked into the program (a static build), by its symbol's
     // H5 prefix (a stripped static build shows no symbols: its crashes read as benthic's).
     const bool library = frame.rfind("libhdf5", 0) == 0 || frame.rfind("libsz", 0) == 0 ||
                          frame.rfind("libz.so", 0) == 0 || frame.rfind("libaec", 0) == 0 ||
                          frame.find("(H5") != std::string::npos;
-    return {library ? CrashSite::Where::hdf5_library : CrashSite::Where::benthic, frame};
+    return {library ? CrashSite::Where::hdf5_library : CrashSite::Where::benthic, frame, ""};
   }
   return {};
 }

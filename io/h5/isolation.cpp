@@ -122,6 +122,13 @@ void survive_reading(const std::filesystem::path& file, const std::function<void
           "reading it crashed benthic's own reading code (" + how + " in " + site.frame +
               ", in a child process that only read it): a bug of benthic, not of the file; please "
               "report it with the file");
+    case CrashSite::Where::allocator:
+      throw IsolatedReadError(
+          file, IsolatedReadError::Ending::heap_damaged,
+          "damaged HDF5 file, or a bug: reading it damaged the heap (" + how + " in " +
+              site.allocator_frame + " called from " + site.frame +
+              ", in a child process that only read it); which code damaged it is not known "
+              "without AddressSanitizer (docs/bad-input.md)");
     case CrashSite::Where::unknown:
       break;
   }

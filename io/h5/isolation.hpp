@@ -22,6 +22,7 @@ class IsolatedReadError : public StoreError {
   enum class Ending {
     library_crashed,  // in the HDF5 library: the file is damaged
     benthic_crashed,  // in benthic's own reading code: a bug
+    heap_damaged,     // in glibc's allocator, on a heap damaged before: by whom is not known
     died,             // killed, or a sanitizer's exit: where is not known
     hung,             // did not finish in time (then killed)
   };
@@ -43,13 +44,14 @@ double base_read_seconds();
 // Runs `read` in a forked child process. Returns when the child finished `read` (whether it
 // returned or threw: the caller's own read then gives the same result or the same error);
 // throws IsolatedReadError(file, "damaged HDF5 file: reading it crashed the HDF5 library (SIGNAL
-// in FRAME, ...)") when the child died in the library (another message when it died in benthic's
-// code or where is not known), or did not finish within `seconds` (then it is killed). The child
-// writes nothing, holds none of the parent's descriptors (a directory lock would outlive the
-// parent), dies with the parent and leaves with _exit. `seconds` 0 (the default): 60 s plus one per
-// 5 MB of the file, far more than a whole file takes to read, and short enough for a user waiting
-// on a file that makes the library loop (fuzzing found a trajectory whose damaged global heap
-// does). The environment variable BENTHIC_HDF5_READ_SECONDS replaces the 60 s (base_read_seconds).
+// in FRAME, ...)") when the child died in the library (other messages when it died in benthic's
+// code, in the allocator on a damaged heap, or where is not known), or did not finish within
+// `seconds` (then it is killed). The child writes nothing, holds none of the parent's descriptors
+// (a directory lock would outlive the parent), dies with the parent and leaves with _exit.
+// `seconds` 0 (the default): 60 s plus one per 5 MB of the file, far more than a whole file takes
+// to read, and short enough for a user waiting on a file that makes the library loop (fuzzing found
+// a trajectory whose damaged global heap does). The environment variable BENTHIC_HDF5_READ_SECONDS
+// replaces the 60 s (base_read_seconds).
 void survive_reading(const std::filesystem::path& file, const std::function<void()>& read,
                      double seconds = 0);
 

@@ -10,7 +10,9 @@
 // reading code it is a crash of this target (the input is kept as the driver keeps a crash's);
 // in libhdf5 (fuzzing found such files), or where is not known, or a read that hung, the input
 // is kept apart as isolated-READER-ENDING-HASH.h5 in the working directory, with a line on
-// stderr naming the frame, and the run goes on.
+// stderr naming the frame, and the run goes on. A crash in glibc's allocator on a damaged heap
+// (ENDING heap-damaged) does not say whose code damaged it: tools/fuzz.sh reads those inputs
+// again with the AddressSanitizer build of the target, which stops at the bad access itself.
 #include <unistd.h>
 
 #include <cinttypes>
@@ -81,6 +83,7 @@ void keep_isolated_input(const std::uint8_t* data, std::size_t size,
   for (std::size_t i = 0; i < size; ++i) hash = (hash ^ data[i]) * 1099511628211ull;
   using Ending = benthic::h5::IsolatedReadError::Ending;
   const char* ending = error.ending() == Ending::library_crashed ? "hdf5-crashed"
+                       : error.ending() == Ending::heap_damaged  ? "heap-damaged"
                        : error.ending() == Ending::hung          ? "hung"
                                                                  : "died";
   char name[128];

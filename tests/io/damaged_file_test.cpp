@@ -78,11 +78,12 @@ TEST(DamagedFiles, TheCrashSiteIsTheFirstFrameOutsideTheRuntime) {
       "./benthic(+0x1234)[0x55]\n/lib/x86_64-linux-gnu/libc.so.6(+0x3bfd0)[0x7f]\n";
   const h5::CrashSite library =
       h5::crash_site_of(handler +
-                        "/lib/x86_64-linux-gnu/libc.so.6(free+0x1a)[0x7f1]\n"
+                        "/lib/x86_64-linux-gnu/libc.so.6(memcpy+0x1a)[0x7f1]\n"
                         "/lib/x86_64-linux-gnu/libhdf5_serial.so.103(H5MM_xfree+0x1e)[0x7f2]\n"
                         "./benthic(_ZN7benthic12read_somethingEv+0x10)[0x56]\n");
   EXPECT_EQ(library.where, h5::CrashSite::Where::hdf5_library);
   EXPECT_EQ(library.frame, "libhdf5_serial.so.103(H5MM_xfree+0x1e)");
+  EXPECT_EQ(library.allocator_frame, "");
   const h5::CrashSite ours = h5::crash_site_of(
       handler + "/lib/x86_64-linux-gnu/libstdc++.so.6(+0x9a)[0x7f3]\n./benthic(+0x99)[0x57]\n");
   EXPECT_EQ(ours.where, h5::CrashSite::Where::benthic);
@@ -93,6 +94,59 @@ TEST(DamagedFiles, TheCrashSiteIsTheFirstFrameOutsideTheRuntime) {
   EXPECT_EQ(linked_in.frame, "benthic(H5HG_read+0x3c)");
   EXPECT_EQ(h5::crash_site_of("").where, h5::CrashSite::Where::unknown);
   EXPECT_EQ(h5::crash_site_of(handler).where, h5::CrashSite::Where::unknown);
+}
+
+// glibc's allocator aborts ("corrupted double-linked list") or faults on a heap that other code
+// damaged before: its caller is where the damage was found, not who made it. Fuzzing found a
+// trajectory on which libhdf5's H5HG_read copied out of bounds and a later free in benthic's
+// code aborted: that was named a crash of benthic's code.
+TEST(DamagedFiles, ACrashInTheAllocatorNamesNoCulprit) {
+  const std::string handler =
+      "./benthic(+0x1234)[0x55]\n/lib/x86_64-linux-gnu/libc.so.6(+0x3bfd0)[0x7f]\n";
+  const std::string glibc_abort =
+      "/lib/x86_64-linux-gnu/libc.so.6(gsignal+0x12)[0x7f1]\n"
+      "/lib/x86_64-linux-gnu/libc.so.6(abort+0xd3)[0x7f2]\n"
+      "/lib/x86_64-linux-gnu/libc.so.6(+0x7f42f)[0x7f3]\n"
+      "/lib/x86_64-linux-gnu/libc.so.6(+0x96af6)[0x7f4]\n";
+  for (const char* entry : {"__libc_free+0x6f", "malloc+0x2d0", "__libc_realloc+0x20"}) {
+    const h5::CrashSite site = h5::crash_site_of(
+        handler + glibc_abort + "/lib/x86_64-linux-gnu/libc.so.6(" + entry + ")[0x7f5]\n" +
+        "/lib/x86_64-linux-gnu/libstdc++.so.6(_ZdlPv+0x9)[0x7f6]\n./benthic(+0xd303d)[0x56]\n");
+    EXPECT_EQ(site.where, h5::CrashSite::Where::allocator) << entry;
+    EXPECT_EQ(site.frame, "benthic(+0xd303d)");
+    EXPECT_EQ(site.allocator_frame, std::string("libc.so.6(") + entry + ")");
+  }
+  // An interceptor of a sanitizer stops at the bad call itself: its caller is the culprit.
+  const h5::CrashSite sanitized =
+      h5::crash_site_of(handler +
+                        "/lib/x86_64-linux-gnu/libasan.so.8(__interceptor_free+0xa8)[0x7f1]\n"
+                        "/lib/x86_64-linux-gnu/libhdf5_serial.so.103(H5HG_read+0xce)[0x7f2]\n");
+  EXPECT_EQ(sanitized.where, h5::CrashSite::Where::hdf5_library);
+}
+
+// A real damaged heap in the child: freed twice. glibc's check aborts in free; under
+// AddressSanitizer the double free is reported at the second free, in this file.
+[[gnu::noinline]] void free_twice() {
+  void* volatile block = std::malloc(48);
+  std::free(block);
+  std::free(block);
+}
+
+TEST(DamagedFiles, AChildThatDamagedTheHeapIsNamedAsSuch) {
+  try {
+    h5::survive_reading("x.h5", [] { free_twice(); });
+    FAIL() << "no error";
+  } catch (const h5::IsolatedReadError& error) {
+#if defined(__SANITIZE_ADDRESS__)
+    EXPECT_EQ(error.ending(), h5::IsolatedReadError::Ending::benthic_crashed) << error.what();
+#else
+    EXPECT_EQ(error.ending(), h5::IsolatedReadError::Ending::heap_damaged) << error.what();
+    EXPECT_THAT(error.what(), HasSubstr("x.h5: damaged HDF5 file, or a bug: reading it damaged "
+                                        "the heap (Aborted in libc.so.6("));
+    EXPECT_THAT(error.what(), HasSubstr(" called from "));
+    EXPECT_THAT(error.what(), HasSubstr("not known without AddressSanitizer"));
+#endif
+  }
 }
 
 TEST(DamagedFiles, AReadThatOnlyThrowsIsLeftToTheCaller) {
