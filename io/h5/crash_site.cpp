@@ -45,9 +45,10 @@ bool is_glibc_allocator(const std::string& frame) {
   if (open == std::string::npos || end == std::string::npos) return false;
   const std::string symbol = frame.substr(open + 1, end - open - 1);
   for (const char* entry :
-       {"malloc", "free", "calloc", "realloc", "cfree", "reallocarray", "memalign", "aligned_alloc",
-        "posix_memalign", "valloc", "pvalloc", "malloc_trim", "__libc_malloc", "__libc_free",
-        "__libc_calloc", "__libc_realloc", "__libc_memalign", "__libc_valloc", "__libc_pvalloc"})
+       {"malloc",        "free",           "calloc",          "realloc",        "cfree",
+        "reallocarray",  "memalign",       "aligned_alloc",   "posix_memalign", "valloc",
+        "pvalloc",       "malloc_trim",    "malloc_info",     "__libc_malloc",  "__libc_free",
+        "__libc_calloc", "__libc_realloc", "__libc_memalign", "__libc_valloc",  "__libc_pvalloc"})
     if (symbol == entry) return true;
   return false;
 }

@@ -1,5 +1,6 @@
 #include "io/h5/isolation.hpp"
 
+#include <malloc.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
@@ -9,6 +10,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
@@ -67,6 +69,17 @@ void survive_reading(const std::filesystem::path& file, const std::function<void
       read();
     } catch (...) {
       outcome = 't';
+    }
+    // The child's heap after the read is the heap the parent's own read will leave. A read that
+    // damaged it without crashing would end the parent later, far from the file (fuzzing found
+    // a trajectory that did: docs/bad-input.md). So the child consolidates and walks glibc's
+    // free lists and allocates once more: damage left in them ends the child here instead, in
+    // the allocator (heap_damaged), and the parent refuses the file. Damage to a block in use
+    // is not seen this way.
+    ::malloc_trim(0);
+    if (std::FILE* sink = std::fopen("/dev/null", "w")) {
+      ::malloc_info(0, sink);
+      std::fclose(sink);
     }
     const ssize_t written = ::write(report, &outcome, 1);
     (void)written;

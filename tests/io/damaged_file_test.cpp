@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 
 #include "io/h5/crash_site.hpp"
@@ -145,6 +146,47 @@ TEST(DamagedFiles, AChildThatDamagedTheHeapIsNamedAsSuch) {
                                         "the heap (Aborted in libc.so.6("));
     EXPECT_THAT(error.what(), HasSubstr(" called from "));
     EXPECT_THAT(error.what(), HasSubstr("not known without AddressSanitizer"));
+#endif
+  }
+}
+
+// A read that damages the heap and still finishes: here a write into a freed block's list links.
+// Its parent would read the same and crash later, far from the file; the child walks its heap
+// after the read, so it dies there and the file is refused. Fuzzing found a trajectory that did
+// this to the fuzz target's own process (docs/bad-input.md).
+[[gnu::noinline]] void damage_a_free_list_and_return() {
+  // Above the thread cache's sizes, and between two blocks in use (so that it merges with no
+  // neighbour): the freed block waits in a bin, linked through its first 16 bytes. Blocks are
+  // taken until three lie side by side (a chunk is the block and its 16-byte header); the others
+  // are left, as the child ends.
+  constexpr std::size_t kBlock = 4000;
+  constexpr std::ptrdiff_t kChunk = kBlock + 16;
+  char* block = nullptr;
+  for (int attempt = 0; attempt < 1000 && block == nullptr; ++attempt) {
+    char* const before = static_cast<char*>(std::malloc(kBlock));
+    char* const middle = static_cast<char*>(std::malloc(kBlock));
+    char* const after = static_cast<char*>(std::malloc(kBlock));
+    if (middle - before == kChunk && after - middle == kChunk) block = middle;
+  }
+  ASSERT_NE(block, nullptr) << "no three blocks side by side";
+  // Through a volatile and a compiler barrier: the compiler drops stores to freed memory that
+  // nothing reads, and this one must happen.
+  char* volatile freed = block;
+  std::free(freed);
+  std::memset(freed, 0x41, 16);
+  asm volatile("" : : "r"(freed) : "memory");
+}
+
+TEST(DamagedFiles, AReadThatDamagedTheHeapAndFinishedIsCaughtInTheChild) {
+  try {
+    h5::survive_reading("x.h5", [] { damage_a_free_list_and_return(); });
+    FAIL() << "the child finished";
+  } catch (const h5::IsolatedReadError& error) {
+#if defined(__SANITIZE_ADDRESS__)
+    EXPECT_EQ(error.ending(), h5::IsolatedReadError::Ending::benthic_crashed) << error.what();
+#else
+    EXPECT_EQ(error.ending(), h5::IsolatedReadError::Ending::heap_damaged) << error.what();
+    EXPECT_THAT(error.what(), HasSubstr("reading it damaged the heap ("));
 #endif
   }
 }
