@@ -19,6 +19,13 @@
 #include "io/h5/store_error.hpp"
 
 namespace benthic::h5 {
+namespace {
+
+// The byte a child writes when its read is over and it checks its heap (before the byte that
+// says it finished): a crash after it is damage the read left in the heap.
+constexpr char kHeapCheckTag = 'h';
+
+}  // namespace
 
 double base_read_seconds() {
   // Read at each call (no state kept): a slow shared filesystem may need more, the fuzz targets
@@ -75,7 +82,10 @@ void survive_reading(const std::filesystem::path& file, const std::function<void
     // a trajectory that did: docs/bad-input.md). So the child consolidates and walks glibc's
     // free lists and allocates once more: damage left in them ends the child here instead, in
     // the allocator (heap_damaged), and the parent refuses the file. Damage to a block in use
-    // is not seen this way.
+    // is not seen this way. The check's byte first: a crash after it is the heap's damage,
+    // whatever frames the allocator's internals show.
+    const ssize_t checking = ::write(report, &kHeapCheckTag, 1);
+    (void)checking;
     ::malloc_trim(0);
     if (std::FILE* sink = std::fopen("/dev/null", "w")) {
       ::malloc_info(0, sink);
@@ -88,8 +98,15 @@ void survive_reading(const std::filesystem::path& file, const std::function<void
   ::close(ends[1]);
   // The child's one byte says it finished; kCrashReportTag and its stack, that it crashed; end of
   // file without either, that it died otherwise (killed, or a sanitizer's exit).
+  // kHeapCheckTag before either, that it had read and was checking its heap.
   std::string report;
-  const auto finished = [&report] { return !report.empty() && report[0] != kCrashReportTag; };
+  const auto after_check = [&report] {
+    return report.empty() || report[0] != kHeapCheckTag ? report : report.substr(1);
+  };
+  const auto finished = [&after_check] {
+    const std::string rest = after_check();
+    return !rest.empty() && rest[0] != kCrashReportTag;
+  };
   bool timed_out = false;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   for (;;) {
@@ -123,7 +140,14 @@ void survive_reading(const std::filesystem::path& file, const std::function<void
   const std::string how = WIFSIGNALED(status)
                               ? std::string(strsignal(WTERMSIG(status)))
                               : "exit status " + std::to_string(WEXITSTATUS(status));
-  const CrashSite site = report.empty() ? CrashSite{} : crash_site_of(report.substr(1));
+  if (!report.empty() && report[0] == kHeapCheckTag)
+    throw IsolatedReadError(
+        file, IsolatedReadError::Ending::heap_damaged,
+        "damaged HDF5 file, or a bug: reading it damaged the heap (" + how +
+            " in the check of the heap after the read, in a child process that only read it); "
+            "which code damaged it is not known without AddressSanitizer (docs/bad-input.md)");
+  const std::string stack = after_check();
+  const CrashSite site = stack.empty() ? CrashSite{} : crash_site_of(stack.substr(1));
   switch (site.where) {
     case CrashSite::Where::hdf5_library:
       throw IsolatedReadError(file, IsolatedReadError::Ending::library_crashed,

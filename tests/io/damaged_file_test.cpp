@@ -186,7 +186,10 @@ TEST(DamagedFiles, AReadThatDamagedTheHeapAndFinishedIsCaughtInTheChild) {
     EXPECT_EQ(error.ending(), h5::IsolatedReadError::Ending::benthic_crashed) << error.what();
 #else
     EXPECT_EQ(error.ending(), h5::IsolatedReadError::Ending::heap_damaged) << error.what();
-    EXPECT_THAT(error.what(), HasSubstr("reading it damaged the heap ("));
+    // Named so whichever frames glibc's internals show (in the fuzz target's run the crash was
+    // inside malloc_info, whose frames are bare offsets of libc).
+    EXPECT_THAT(error.what(), HasSubstr("reading it damaged the heap (Segmentation fault in the "
+                                        "check of the heap after the read, in a child"));
 #endif
   }
 }
