@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <string_view>
 
 #include "io/h5/crash_site.hpp"
 #include "io/h5/store_error.hpp"
@@ -24,6 +25,14 @@ namespace {
 // The byte a child writes when its read is over and it checks its heap (before the byte that
 // says it finished): a crash after it is damage the read left in the heap.
 constexpr char kHeapCheckTag = 'h';
+
+// The child died in glibc's allocator, or in the check of its heap: `where` says which.
+IsolatedReadError heap_damaged(const std::filesystem::path& file, const std::string& where) {
+  return IsolatedReadError(file, IsolatedReadError::Ending::heap_damaged,
+                           "damaged HDF5 file, or a bug: reading it damaged the heap (" + where +
+                               ", in a child process that only read it); which code damaged it "
+                               "is not known without AddressSanitizer (docs/bad-input.md)");
+}
 
 }  // namespace
 
@@ -100,11 +109,12 @@ void survive_reading(const std::filesystem::path& file, const std::function<void
   // file without either, that it died otherwise (killed, or a sanitizer's exit).
   // kHeapCheckTag before either, that it had read and was checking its heap.
   std::string report;
-  const auto after_check = [&report] {
-    return report.empty() || report[0] != kHeapCheckTag ? report : report.substr(1);
+  const auto checking_heap = [&report] { return !report.empty() && report[0] == kHeapCheckTag; };
+  const auto after_check = [&report, &checking_heap] {
+    return std::string_view(report).substr(checking_heap() ? 1 : 0);
   };
   const auto finished = [&after_check] {
-    const std::string rest = after_check();
+    const std::string_view rest = after_check();
     return !rest.empty() && rest[0] != kCrashReportTag;
   };
   bool timed_out = false;
@@ -140,14 +150,9 @@ void survive_reading(const std::filesystem::path& file, const std::function<void
   const std::string how = WIFSIGNALED(status)
                               ? std::string(strsignal(WTERMSIG(status)))
                               : "exit status " + std::to_string(WEXITSTATUS(status));
-  if (!report.empty() && report[0] == kHeapCheckTag)
-    throw IsolatedReadError(
-        file, IsolatedReadError::Ending::heap_damaged,
-        "damaged HDF5 file, or a bug: reading it damaged the heap (" + how +
-            " in the check of the heap after the read, in a child process that only read it); "
-            "which code damaged it is not known without AddressSanitizer (docs/bad-input.md)");
-  const std::string stack = after_check();
-  const CrashSite site = stack.empty() ? CrashSite{} : crash_site_of(stack.substr(1));
+  if (checking_heap()) throw heap_damaged(file, how + " in the check of the heap after the read");
+  const std::string_view stack = after_check();
+  const CrashSite site = stack.empty() ? CrashSite{} : crash_site_of(std::string(stack.substr(1)));
   switch (site.where) {
     case CrashSite::Where::hdf5_library:
       throw IsolatedReadError(file, IsolatedReadError::Ending::library_crashed,
@@ -160,12 +165,7 @@ void survive_reading(const std::filesystem::path& file, const std::function<void
               ", in a child process that only read it): a bug of benthic, not of the file; please "
               "report it with the file");
     case CrashSite::Where::allocator:
-      throw IsolatedReadError(
-          file, IsolatedReadError::Ending::heap_damaged,
-          "damaged HDF5 file, or a bug: reading it damaged the heap (" + how + " in " +
-              site.allocator_frame + " called from " + site.frame +
-              ", in a child process that only read it); which code damaged it is not known "
-              "without AddressSanitizer (docs/bad-input.md)");
+      throw heap_damaged(file, how + " in " + site.allocator_frame + " called from " + site.frame);
     case CrashSite::Where::unknown:
       break;
   }

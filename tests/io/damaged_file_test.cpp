@@ -13,6 +13,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <limits>
 
 #include "io/h5/crash_site.hpp"
@@ -133,21 +134,35 @@ TEST(DamagedFiles, ACrashInTheAllocatorNamesNoCulprit) {
   std::free(block);
 }
 
-TEST(DamagedFiles, AChildThatDamagedTheHeapIsNamedAsSuch) {
+// How survive_reading ended `read` (a test failure if the child finished), and how a child that
+// damaged its heap ends: in glibc's allocator in a plain build; under AddressSanitizer, at the
+// bad access itself, in this file.
+h5::IsolatedReadError isolated_error_of(const std::function<void()>& read) {
   try {
-    h5::survive_reading("x.h5", [] { free_twice(); });
-    FAIL() << "no error";
+    h5::survive_reading("x.h5", read);
   } catch (const h5::IsolatedReadError& error) {
-#if defined(__SANITIZE_ADDRESS__)
-    EXPECT_EQ(error.ending(), h5::IsolatedReadError::Ending::benthic_crashed) << error.what();
-#else
-    EXPECT_EQ(error.ending(), h5::IsolatedReadError::Ending::heap_damaged) << error.what();
-    EXPECT_THAT(error.what(), HasSubstr("x.h5: damaged HDF5 file, or a bug: reading it damaged "
-                                        "the heap (Aborted in libc.so.6("));
-    EXPECT_THAT(error.what(), HasSubstr(" called from "));
-    EXPECT_THAT(error.what(), HasSubstr("not known without AddressSanitizer"));
-#endif
+    return error;
   }
+  ADD_FAILURE() << "the child finished";
+  return h5::IsolatedReadError("x.h5", h5::IsolatedReadError::Ending::died, "finished");
+}
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+constexpr auto kHeapDamageEnding = kSanitized ? h5::IsolatedReadError::Ending::benthic_crashed
+                                              : h5::IsolatedReadError::Ending::heap_damaged;
+
+TEST(DamagedFiles, AChildThatDamagedTheHeapIsNamedAsSuch) {
+  const h5::IsolatedReadError error = isolated_error_of([] { free_twice(); });
+  EXPECT_EQ(error.ending(), kHeapDamageEnding) << error.what();
+  if (kSanitized) return;
+  EXPECT_THAT(error.what(), HasSubstr("x.h5: damaged HDF5 file, or a bug: reading it damaged "
+                                      "the heap (Aborted in libc.so.6("));
+  EXPECT_THAT(error.what(), HasSubstr(" called from "));
+  EXPECT_THAT(error.what(), HasSubstr("not known without AddressSanitizer"));
 }
 
 // A read that damages the heap and still finishes: here a write into a freed block's list links.
@@ -178,20 +193,13 @@ TEST(DamagedFiles, AChildThatDamagedTheHeapIsNamedAsSuch) {
 }
 
 TEST(DamagedFiles, AReadThatDamagedTheHeapAndFinishedIsCaughtInTheChild) {
-  try {
-    h5::survive_reading("x.h5", [] { damage_a_free_list_and_return(); });
-    FAIL() << "the child finished";
-  } catch (const h5::IsolatedReadError& error) {
-#if defined(__SANITIZE_ADDRESS__)
-    EXPECT_EQ(error.ending(), h5::IsolatedReadError::Ending::benthic_crashed) << error.what();
-#else
-    EXPECT_EQ(error.ending(), h5::IsolatedReadError::Ending::heap_damaged) << error.what();
-    // Named so whichever frames glibc's internals show (in the fuzz target's run the crash was
-    // inside malloc_info, whose frames are bare offsets of libc).
-    EXPECT_THAT(error.what(), HasSubstr("reading it damaged the heap (Segmentation fault in the "
-                                        "check of the heap after the read, in a child"));
-#endif
-  }
+  const h5::IsolatedReadError error = isolated_error_of([] { damage_a_free_list_and_return(); });
+  EXPECT_EQ(error.ending(), kHeapDamageEnding) << error.what();
+  if (kSanitized) return;
+  // Named so whichever frames glibc's internals show (in the fuzz target's run the crash was
+  // inside malloc_info, whose frames are bare offsets of libc).
+  EXPECT_THAT(error.what(), HasSubstr("reading it damaged the heap (Segmentation fault in the "
+                                      "check of the heap after the read, in a child"));
 }
 
 TEST(DamagedFiles, AReadThatOnlyThrowsIsLeftToTheCaller) {
