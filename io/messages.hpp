@@ -14,12 +14,10 @@
 #include <string>
 #include <string_view>
 
-#include <boost/serialization/string.hpp>
-#include <boost/serialization/vector.hpp>
-
 #include "engine/core/param_info.hpp"
 #include "evo/evaluator.hpp"
 #include "io/job/job_params.hpp"
+#include "io/serialization.hpp"
 #include "io/store/trajectory_file.hpp"
 
 namespace benthic {
@@ -66,39 +64,8 @@ std::string decode_trajectory_done(std::string_view body);
 std::string encode_shutdown();
 void decode_shutdown(std::string_view body);
 
-// The Boost.Serialization of the types that cross ranks, found by argument-dependent lookup.
-// Reuse these (e.g. for checkpoints) rather than write others: two serialize() of one type in
-// two files would break the one-definition rule.
-
-// `ar & a & b ...`, written as a fold (which clang-format leaves readable).
-template <class Archive, class... Fields>
-void serialize_fields(Archive& ar, Fields&... fields) {
-  (ar & ... & fields);
-}
-
-template <class Archive>
-void serialize(Archive& ar, Protein& p, unsigned) {
-  serialize_fields(ar, p.id, p.enh, p.inh);
-}
-
-template <class Archive>
-void serialize(Archive& ar, Genome& g, unsigned) {
-  serialize_fields(ar, g.inputs, g.outputs, g.regulatory, g.beta, g.delta);
-}
-
-template <class Archive>
-void serialize(Archive& ar, Evaluation& e, unsigned) {
-  serialize_fields(ar, e.survival, e.descriptor, e.failed, e.failure_reason, e.seconds);
-}
-
-// Indices, strong ids and enums travel as fixed-width integers (Boost would narrow an enum to
-// int); a saved object is only read, the copy is written back when loading.
-template <class Archive, class T, class Wire>
-void serialize_as(Archive& ar, T& value) {
-  Wire wire = static_cast<Wire>(value);
-  serialize_fields(ar, wire);
-  if constexpr (Archive::is_loading::value) value = static_cast<T>(wire);
-}
+// The Boost.Serialization of the farm's own types, found by argument-dependent lookup; those it
+// shares with the reading child's results (the genome, an evaluation) are in io/serialization.hpp.
 
 template <class Archive>
 void serialize(Archive& ar, EvaluationTask& t, unsigned) {

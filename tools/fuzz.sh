@@ -78,7 +78,9 @@ triage_heap_damage() {
   mkdir -p "$scratch"
   in_hdf5=0
   for input in $inputs; do
-    if ! out=$(cd "$scratch" && ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 BENTHIC_HDF5_READ_SECONDS=60 \
+    # The plain driver's memory cap (--memory-mb 256), as the sanitizer's: without it a damaged
+    # length makes the target clear gigabytes (20 times slower, the same ending).
+    if ! out=$(cd "$scratch" && ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:max_allocation_size_mb=256:allocator_may_return_null=1 BENTHIC_HDF5_READ_SECONDS=60 \
       "$asan" --runs 1 "$dir/$input" 2>&1); then
       echo "$out" | sed 's/^/asan: /' >>"$log"
       echo "fuzz_$t: FAILED: under AddressSanitizer $input crashed benthic's own code (see $log)" | tee -a "$summary"

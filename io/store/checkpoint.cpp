@@ -8,8 +8,8 @@
 #include "io/h5/attribute.hpp"
 #include "io/h5/checksum.hpp"
 #include "io/h5/file.hpp"
-#include "io/h5/isolation.hpp"
 #include "io/store/archive_table.hpp"
+#include "io/store/isolated_read.hpp"
 #include "io/store/population_table.hpp"
 #include "io/store/run_identity.hpp"
 
@@ -79,11 +79,10 @@ static Checkpoint read_checkpoint_here(const std::filesystem::path& path) {
   return checkpoint;
 }
 
-// The file read once in a child process first (io/h5/isolation.hpp): a file that crashes the
-// HDF5 library is a StoreError here.
+// The file read in a child process, which sends back what it read (io/store/isolated_read.hpp):
+// a file that crashes the HDF5 library is a StoreError here.
 Checkpoint read_checkpoint(const std::filesystem::path& path) {
-  h5::survive_reading(path, [&] { read_checkpoint_here(path); });
-  return read_checkpoint_here(path);
+  return read_isolated<Checkpoint>(path, [&] { return read_checkpoint_here(path); });
 }
 
 std::vector<CheckpointFile> list_checkpoints(const std::filesystem::path& directory) {

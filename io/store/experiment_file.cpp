@@ -3,7 +3,7 @@
 #include "io/h5/atomic_file.hpp"
 #include "io/h5/attribute.hpp"
 #include "io/h5/file.hpp"
-#include "io/h5/isolation.hpp"
+#include "io/store/isolated_read.hpp"
 
 namespace benthic {
 namespace {
@@ -74,11 +74,10 @@ static ExperimentRecord read_experiment_file_here(const std::filesystem::path& p
   return record;
 }
 
-// The file read once in a child process first (io/h5/isolation.hpp): a file that crashes the
-// HDF5 library is a StoreError here.
+// The file read in a child process, which sends back what it read (io/store/isolated_read.hpp):
+// a file that crashes the HDF5 library is a StoreError here.
 ExperimentRecord read_experiment_file(const std::filesystem::path& path) {
-  h5::survive_reading(path, [&] { read_experiment_file_here(path); });
-  return read_experiment_file_here(path);
+  return read_isolated<ExperimentRecord>(path, [&] { return read_experiment_file_here(path); });
 }
 
 }  // namespace benthic

@@ -6,11 +6,11 @@
 #include "io/h5/atomic_file.hpp"
 #include "io/h5/attribute.hpp"
 #include "io/h5/checksum.hpp"
-#include "io/h5/isolation.hpp"
 #include "io/job/job_errors.hpp"
 #include "io/job/job_file.hpp"
 #include "io/store/archive_table.hpp"
 #include "io/store/descriptor_names.hpp"
+#include "io/store/isolated_read.hpp"
 #include "io/store/population_table.hpp"
 #include "io/store/run_identity.hpp"
 
@@ -155,16 +155,28 @@ std::string run_identity_mismatch(const RunFileHeader& header, const RunSpec& ex
 }
 
 RunFile RunFile::open(const std::filesystem::path& path, h5::Access access) {
-  // A file given to a reader is read whole in a child process first (io/h5/isolation.hpp): the
-  // header, the archive and every object's content.
-  if (access == h5::Access::read_only)
-    h5::survive_reading(path, [&] {
-      const RunFile run = open_here(path, access);
-      run.header();
-      run.archive();
-      h5::content_checksum(run.file_);
-    });
-  return open_here(path, access);
+  if (access == h5::Access::read_write) return open_here(path, access);
+  // A file given to a reader is read whole in a child process first: the header, the archive
+  // and every object's content.
+  const int done = read_isolated<int>(path, [&] {
+    const RunFile run = open_here(path, access);
+    run.header();
+    run.archive();
+    h5::content_checksum(*run.file_);
+    return run.generations_done();
+  });
+  return RunFile(path, done);
+}
+
+template <class T>
+T RunFile::read(const std::function<T(const RunFile&)>& here) const {
+  if (file_) return here(*this);
+  return read_isolated<T>(path_, [&] { return here(open_here(path_, h5::Access::read_only)); });
+}
+
+h5::File& RunFile::writable() {
+  if (!file_) throw StoreError(path_, "", "cannot be changed: it was opened for reading");
+  return *file_;
 }
 
 RunFile RunFile::open_here(const std::filesystem::path& path, h5::Access access) {
@@ -176,95 +188,139 @@ RunFile RunFile::open_here(const std::filesystem::path& path, h5::Access access)
   // Every table holds the rows its statistics count: a missing dataset is found here, by every
   // reader, before anything is changed (only replay used to notice).
   const StatisticsRow* last = rows.empty() ? nullptr : &rows.back();
-  h5::PopulationTable::open(run.file_).check_columns(last ? last->first_row + last->rows : 0);
-  h5::ArchiveTable::open(run.file_).check_columns(last ? last->stats.archive_size : 0);
+  h5::PopulationTable::open(*run.file_).check_columns(last ? last->first_row + last->rows : 0);
+  h5::ArchiveTable::open(*run.file_).check_columns(last ? last->stats.archive_size : 0);
   return run;
 }
 
 RunFileHeader RunFile::header() const {
-  RunFileHeader header;
-  const RunIdentity identity = read_run_identity(file_);
-  header.spec = identity.spec;
-  header.descriptor_dimension = identity.descriptor_dimension;
-  header.experiment = read_attribute<std::string>(file_, "experiment");
-  header.job_json = file_.read_scalar<std::string>("job");
-  header.provenance = h5::read_provenance(file_);
-  return header;
+  return read<RunFileHeader>([](const RunFile& run) {
+    const h5::File& file = *run.file_;
+    RunFileHeader header;
+    const RunIdentity identity = read_run_identity(file);
+    header.spec = identity.spec;
+    header.descriptor_dimension = identity.descriptor_dimension;
+    header.experiment = read_attribute<std::string>(file, "experiment");
+    header.job_json = file.read_scalar<std::string>("job");
+    header.provenance = h5::read_provenance(file);
+    return header;
+  });
 }
 
 int RunFile::generations_done() const {
-  return read_attribute<std::int32_t>(file_, "generations_done");
+  if (!file_) return generations_done_;
+  return read_attribute<std::int32_t>(*file_, "generations_done");
 }
 
 void RunFile::append_generation(std::span<const Individual> population,
                                 const GenerationStats& stats, double wall_seconds,
                                 const NoveltyArchive& archive) {
+  h5::File& file = writable();
   const int done = generations_done();
   if (stats.generation != done)
-    file_.reject("cannot append generation " + std::to_string(stats.generation) + " after " +
-                 std::to_string(done) + " generations");
+    file.reject("cannot append generation " + std::to_string(stats.generation) + " after " +
+                std::to_string(done) + " generations");
   // Leftovers of an interrupted append go first, so that the new rows land where they belong.
   truncate(done);
-  h5::PopulationTable population_table = h5::PopulationTable::open(file_);
+  h5::PopulationTable population_table = h5::PopulationTable::open(file);
   const std::uint64_t first_row = population_table.rows();
   population_table.append(stats.generation, population);
-  h5::ArchiveTable::open(file_).append_new(archive);
-  append_statistics(
-      file_.open_group("statistics"),
-      {stats, wall_seconds, first_row, static_cast<std::uint64_t>(population.size())});
-  file_.flush();
-  write_attribute(file_, "generations_done", std::int32_t{done + 1});
-  file_.flush();
+  h5::ArchiveTable::open(file).append_new(archive);
+  append_statistics(file.open_group("statistics"), {stats, wall_seconds, first_row,
+                                                    static_cast<std::uint64_t>(population.size())});
+  file.flush();
+  write_attribute(file, "generations_done", std::int32_t{done + 1});
+  file.flush();
 }
 
 std::vector<StatisticsRow> RunFile::statistics(std::size_t count) const {
-  return read_statistics(file_.open_group("statistics"), count);
+  return read_statistics(file_->open_group("statistics"), count);
 }
 
 std::vector<StatisticsRow> RunFile::statistics() const {
-  return statistics(static_cast<std::size_t>(generations_done()));
+  return read<std::vector<StatisticsRow>>([](const RunFile& run) {
+    return run.statistics(static_cast<std::size_t>(run.generations_done()));
+  });
 }
 
-std::vector<Individual> RunFile::generation(int generation) const {
+std::vector<Individual> RunFile::generation_here(int generation) const {
+  const h5::File& file = *file_;
   const int done = generations_done();
   if (generation < 0 || generation >= done)
-    file_.reject("has no generation " + std::to_string(generation) + " (" + std::to_string(done) +
-                 " done)");
+    file.reject("has no generation " + std::to_string(generation) + " (" + std::to_string(done) +
+                " done)");
   const StatisticsRow row = statistics(static_cast<std::size_t>(generation) + 1).back();
-  const h5::PopulationTable table = h5::PopulationTable::open(file_);
+  const h5::PopulationTable table = h5::PopulationTable::open(file);
   std::vector<Individual> population = table.read(row.first_row, row.rows);
   for (std::int32_t g : table.generations(row.first_row, row.rows))
     if (g != generation)
-      file_.reject("damaged: the rows of generation " + std::to_string(generation) +
-                   " hold generation " + std::to_string(g));
+      file.reject("damaged: the rows of generation " + std::to_string(generation) +
+                  " hold generation " + std::to_string(g));
   return population;
 }
 
-NoveltyArchive RunFile::archive() const {
+std::vector<Individual> RunFile::generation(int generation) const {
+  return read<std::vector<Individual>>(
+      [generation](const RunFile& run) { return run.generation_here(generation); });
+}
+
+std::vector<std::vector<Individual>> RunFile::generations(int first, int count) const {
+  return read<std::vector<std::vector<Individual>>>([first, count](const RunFile& run) {
+    std::vector<std::vector<Individual>> populations;
+    for (int g = first; g < first + count; ++g) populations.push_back(run.generation_here(g));
+    return populations;
+  });
+}
+
+void RunFile::for_each_generation(
+    const std::function<void(int, const std::vector<Individual>&)>& visit,
+    std::uint64_t rows_per_read) const {
   const std::vector<StatisticsRow> rows = statistics();
-  return h5::ArchiveTable::open(file_).read(rows.empty() ? 0 : rows.back().stats.archive_size);
+  const int done = static_cast<int>(rows.size());
+  for (int first = 0; first < done;) {
+    // As many generations as fit in rows_per_read individuals, one at least.
+    int count = 1;
+    std::uint64_t block_rows = rows[static_cast<std::size_t>(first)].rows;
+    while (first + count < done &&
+           block_rows + rows[static_cast<std::size_t>(first + count)].rows <= rows_per_read)
+      block_rows += rows[static_cast<std::size_t>(first + count++)].rows;
+    const std::vector<std::vector<Individual>> block = generations(first, count);
+    for (int i = 0; i < count; ++i) visit(first + i, block[static_cast<std::size_t>(i)]);
+    first += count;
+  }
+}
+
+NoveltyArchive RunFile::archive() const {
+  return read<NoveltyArchive>([](const RunFile& run) {
+    const std::vector<StatisticsRow> rows =
+        run.statistics(static_cast<std::size_t>(run.generations_done()));
+    return h5::ArchiveTable::open(*run.file_)
+        .read(rows.empty() ? 0 : rows.back().stats.archive_size);
+  });
 }
 
 void RunFile::replace_job(const std::string& job_json) {
-  file_.open_dataset("job").write_scalar(job_json);
-  file_.flush();
+  h5::File& file = writable();
+  file.open_dataset("job").write_scalar(job_json);
+  file.flush();
 }
 
 void RunFile::truncate(int generations) {
+  h5::File& file = writable();
   const int done = generations_done();
   if (generations < 0 || generations > done)
-    file_.reject("cannot keep " + std::to_string(generations) + " generations of " +
-                 std::to_string(done));
+    file.reject("cannot keep " + std::to_string(generations) + " generations of " +
+                std::to_string(done));
   const std::vector<StatisticsRow> rows = statistics(static_cast<std::size_t>(generations));
   const std::size_t individuals = rows.empty() ? 0 : rows.back().first_row + rows.back().rows;
   const std::size_t archive = rows.empty() ? 0 : rows.back().stats.archive_size;
-  h5::PopulationTable::open(file_).truncate(individuals);
-  h5::ArchiveTable::open(file_).truncate(archive);
-  const h5::Group statistics_group = file_.open_group("statistics");
+  h5::PopulationTable::open(file).truncate(individuals);
+  h5::ArchiveTable::open(file).truncate(archive);
+  const h5::Group statistics_group = file.open_group("statistics");
   for (const std::string& name : statistics_group.members())
     statistics_group.open_dataset(name).resize_rows(static_cast<std::size_t>(generations));
-  write_attribute(file_, "generations_done", std::int32_t{generations});
-  file_.flush();
+  write_attribute(file, "generations_done", std::int32_t{generations});
+  file.flush();
 }
 
 namespace {
@@ -278,8 +334,7 @@ std::filesystem::path marker_of(const std::filesystem::path& copy) {
 // Reads every dataset and attribute of `copy`: the check that a copy is whole (every chunk's
 // checksum, every object header's).
 void verify(const std::filesystem::path& copy) {
-  const RunFile file = RunFile::open(copy, h5::Access::read_only);
-  h5::content_checksum(h5::File::open(copy, h5::Access::read_only));
+  RunFile::open(copy, h5::Access::read_only);  // its reading child checks every object
 }
 
 bool usable(const std::filesystem::path& copy, std::string& problem) {

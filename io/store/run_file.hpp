@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -57,9 +58,12 @@ class RunFile {
   // A new run file with no generation (an existing file is replaced).
   static RunFile create(const std::filesystem::path& path, const RunFileHeader& header);
   // StoreError naming the file when it is missing, not HDF5, damaged, or not a run file.
+  // Opened for reading (a file given to info, compare, replay ...), the file is read whole in a
+  // child process first, and each read below runs in a child too, which sends back what it read
+  // (io/store/isolated_read.hpp): the HDF5 library never runs on the file in this process.
   static RunFile open(const std::filesystem::path& path, h5::Access access);
 
-  const std::filesystem::path& path() const { return file_.file(); }
+  const std::filesystem::path& path() const { return path_; }
   RunFileHeader header() const;
   int generations_done() const;
 
@@ -73,6 +77,14 @@ class RunFile {
   std::vector<StatisticsRow> statistics() const;
   // The stored population of generation `generation` (< generations_done()).
   std::vector<Individual> generation(int generation) const;
+  // Generations first .. first + count - 1 (each < generations_done()), in one read.
+  std::vector<std::vector<Individual>> generations(int first, int count) const;
+  // visit(g, population) for every generation done, in order, read in blocks of at most
+  // `rows_per_read` individuals (or one generation): for a file opened for reading, a child per
+  // block rather than per generation (a child costs 10-30 ms: the fork, opening the file again).
+  static constexpr std::uint64_t kRowsPerRead = 4096;
+  void for_each_generation(const std::function<void(int, const std::vector<Individual>&)>& visit,
+                           std::uint64_t rows_per_read = kRowsPerRead) const;
   // The archive as it was after the last generation done.
   NoveltyArchive archive() const;
 
@@ -84,14 +96,26 @@ class RunFile {
   // Replaces the stored job (resume's changed evolution.generations).
   void replace_job(const std::string& job_json);
 
-  void close() { file_.close(); }
+  void close() {
+    if (file_) file_->close();
+  }
 
  private:
-  explicit RunFile(h5::File file) : file_(std::move(file)) {}
+  explicit RunFile(h5::File file) : path_(file.file()), file_(std::move(file)) {}
+  RunFile(std::filesystem::path path, int generations_done)
+      : path_(std::move(path)), generations_done_(generations_done) {}
   static RunFile open_here(const std::filesystem::path& path, h5::Access access);
+  // `here` on the open file; for a file opened for reading, in a child that opens it again.
+  template <class T>
+  T read(const std::function<T(const RunFile&)>& here) const;
+  // The open file, to change it: a StoreError for a file opened for reading.
+  h5::File& writable();
   std::vector<StatisticsRow> statistics(std::size_t count) const;
+  std::vector<Individual> generation_here(int generation) const;
 
-  h5::File file_;
+  std::filesystem::path path_;
+  std::optional<h5::File> file_;  // opened for writing, or in a reading child
+  int generations_done_ = 0;      // opened for reading: as the child read it when opening
 };
 
 // The run file of a running job, kept whole whatever instant the job is killed at (kill -9

@@ -6,7 +6,7 @@
 #include "io/h5/atomic_file.hpp"
 #include "io/h5/attribute.hpp"
 #include "io/h5/file.hpp"
-#include "io/h5/isolation.hpp"
+#include "io/store/isolated_read.hpp"
 
 namespace benthic {
 namespace {
@@ -194,11 +194,10 @@ static Trajectory read_trajectory_here(const std::filesystem::path& path) {
   return t;
 }
 
-// The file read once in a child process first (io/h5/isolation.hpp): a file that crashes the
-// HDF5 library is a StoreError here.
+// The file read in a child process, which sends back what it read (io/store/isolated_read.hpp):
+// a file that crashes the HDF5 library is a StoreError here.
 Trajectory read_trajectory(const std::filesystem::path& path) {
-  h5::survive_reading(path, [&] { read_trajectory_here(path); });
-  return read_trajectory_here(path);
+  return read_isolated<Trajectory>(path, [&] { return read_trajectory_here(path); });
 }
 
 void replace_trajectory_job(const std::filesystem::path& path, const std::string& job_json) {

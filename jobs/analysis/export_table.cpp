@@ -226,8 +226,7 @@ std::size_t export_table(const std::vector<StoredRun>& runs, const ExportOptions
       for (const StoredRun& r : runs) {
         const RunFile file = open_run(r);
         const auto slots = descriptor_slots(r, descriptors);
-        for (int g = 0; g < file.generations_done(); ++g) {
-          const std::vector<Individual> population = file.generation(g);
+        file.for_each_generation([&](int g, const std::vector<Individual>& population) {
           for (std::size_t k = 0; k < population.size(); ++k) {
             const Individual& ind = population[k];
             std::vector<Cell> row = identity.cells(r);
@@ -247,7 +246,7 @@ std::size_t export_table(const std::vector<StoredRun>& runs, const ExportOptions
             append_descriptor(row, e.descriptor, slots, descriptors.size());
             w.row(row);
           }
-        }
+        });
       }
       return w.rows();
     }

@@ -24,8 +24,7 @@ Genealogy read_genealogy(const std::string& run_file) {
   // The cell count comes from Nm0, which the runs of some conditions store (the table says which).
   const ConditionRow* condition = find_condition(header.spec.condition);
   const bool nm0 = condition != nullptr && condition->measured == Descriptor::nm0;
-  for (int generation = 0; generation < file.generations_done(); ++generation) {
-    const std::vector<Individual> population = file.generation(generation);
+  file.for_each_generation([&](int generation, const std::vector<Individual>& population) {
     for (std::size_t k = 0; k < population.size(); ++k) {
       const Individual& ind = population[k];
       GenealogyNode n;
@@ -43,7 +42,7 @@ Genealogy read_genealogy(const std::string& run_file) {
       g.index[n.id] = g.nodes.size();
       g.nodes.push_back(n);
     }
-  }
+  });
   return g;
 }
 

@@ -8,10 +8,11 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "io/store/checkpoint.hpp"
-#include "io/store/experiment_file.hpp"
 #include "io/h5/file.hpp"
 #include "io/job/job_file.hpp"
+#include "io/store/checkpoint.hpp"
+#include "io/store/experiment_file.hpp"
+#include "io/store/isolated_read.hpp"
 #include "io/store/run_file.hpp"
 #include "io/store/trajectory_file.hpp"
 #include "jobs/cli/commands.hpp"
@@ -189,8 +190,16 @@ Json info_of(const std::filesystem::path& path) {
       throw StoreError(path, "", "holds no experiment (no experiment.h5)");
     return experiment_json(path);
   }
+  // Which kind of file it is, asked in a reading child (io/store/isolated_read.hpp) as every read
+  // of a user's file: a damaged file may crash the HDF5 library already there. No schema
+  // attribute: an empty list.
+  const std::vector<std::string> schemas = read_isolated<std::vector<std::string>>(path, [&] {
+    const std::optional<std::string> found =
+        h5::schema_of(h5::File::open(path, h5::Access::read_only));
+    return found ? std::vector<std::string>{*found} : std::vector<std::string>{};
+  });
   const std::optional<std::string> schema =
-      h5::schema_of(h5::File::open(path, h5::Access::read_only));
+      schemas.empty() ? std::nullopt : std::optional<std::string>(schemas.front());
   if (!schema)
     throw StoreError(path, "", "an HDF5 file, but not one of benthic's (no 'schema' attribute)");
   if (*schema == kExperimentSchema) return experiment_json(path.parent_path());

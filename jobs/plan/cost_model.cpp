@@ -88,17 +88,17 @@ EvaluationTimeModel measured_time_model(const std::filesystem::path& directory) 
       archived[condition] += static_cast<double>(run.statistics().back().stats.archive_size);
       archive_generations[condition] += done;
     }
-    for (int g = 0; g < done; ++g) {
+    run.for_each_generation([&](int g, const std::vector<Individual>& population) {
       if (static_cast<int>(sum.size()) <= g)
         sum.resize(g + 1, 0.0), count.resize(g + 1, 0.0), samples.resize(g + 1);
-      for (const Individual& ind : run.generation(g)) {
+      for (const Individual& ind : population) {
         rows += 1;
         if (!ind.needs_evaluation) continue;
         sum[g] += ind.evaluation.seconds, count[g] += 1, evaluations += 1;
         samples[g].push_back(ind.evaluation.seconds);
         longest = std::max(longest, ind.evaluation.seconds);
       }
-    }
+    });
     bytes += static_cast<double>(std::filesystem::file_size(entry.path()));
     ++files;
   }

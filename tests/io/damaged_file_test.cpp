@@ -15,6 +15,9 @@
 #include <cstring>
 #include <functional>
 #include <limits>
+#include <new>
+#include <stdexcept>
+#include <string>
 
 #include "io/h5/crash_site.hpp"
 #include "io/h5/isolation.hpp"
@@ -29,6 +32,17 @@ using ::testing::HasSubstr;
 
 const std::filesystem::path kDamaged =
     std::filesystem::path(BENTHIC_SOURCE_DIR) / "tests" / "data" / "damaged";
+
+// `read` in a reading child, as the readers run theirs, with nothing to send back.
+void run_in_child(const std::function<void()>& read, double seconds = 0) {
+  h5::read_in_child(
+      "x.h5",
+      [&] {
+        read();
+        return std::string();
+      },
+      seconds);
+}
 
 TEST(DamagedFiles, AnExperimentFileThatCrashesTheHdf5LibraryIsAStoreError) {
   const std::string error =
@@ -48,7 +62,7 @@ void crash_in_benthic() {
 
 TEST(DamagedFiles, ACrashInBenthicsOwnCodeIsNamedAsABugOfBenthic) {
   try {
-    h5::survive_reading("x.h5", [] { crash_in_benthic(); });
+    run_in_child([] { crash_in_benthic(); });
     FAIL() << "no error";
   } catch (const h5::IsolatedReadError& error) {
     EXPECT_EQ(error.ending(), h5::IsolatedReadError::Ending::benthic_crashed);
@@ -57,7 +71,7 @@ TEST(DamagedFiles, ACrashInBenthicsOwnCodeIsNamedAsABugOfBenthic) {
         HasSubstr("x.h5: reading it crashed benthic's own reading code (Segmentation fault in "));
     EXPECT_THAT(error.what(), HasSubstr("a bug of benthic, not of the file"));
   }
-  EXPECT_THAT(test::store_error_of([] { h5::survive_reading("x.h5", [] { std::abort(); }); }),
+  EXPECT_THAT(test::store_error_of([] { run_in_child([] { std::abort(); }); }),
               HasSubstr("x.h5: reading it crashed benthic's own reading code (Aborted in "));
 }
 
@@ -71,7 +85,7 @@ TEST(DamagedFiles, ACrashInBenthicsOwnCodeIsNamedAsABugOfBenthic) {
 
 TEST(DamagedFiles, AStackOverflowInTheChildIsReportedWithItsFrame) {
   EXPECT_THAT(
-      test::store_error_of([] { h5::survive_reading("x.h5", [] { recurse_without_end(0); }); }),
+      test::store_error_of([] { run_in_child([] { recurse_without_end(0); }); }),
       HasSubstr("x.h5: reading it crashed benthic's own reading code (Segmentation fault in "));
 }
 
@@ -134,12 +148,12 @@ TEST(DamagedFiles, ACrashInTheAllocatorNamesNoCulprit) {
   std::free(block);
 }
 
-// How survive_reading ended `read` (a test failure if the child finished), and how a child that
+// How run_in_child ended `read` (a test failure if the child finished), and how a child that
 // damaged its heap ends: in glibc's allocator in a plain build; under AddressSanitizer, at the
 // bad access itself, in this file.
 h5::IsolatedReadError isolated_error_of(const std::function<void()>& read) {
   try {
-    h5::survive_reading("x.h5", read);
+    run_in_child(read);
   } catch (const h5::IsolatedReadError& error) {
     return error;
   }
@@ -176,7 +190,9 @@ TEST(DamagedFiles, AChildThatDamagedTheHeapIsNamedAsSuch) {
   // are left, as the child ends.
   constexpr std::size_t kBlock = 4000;
   constexpr std::ptrdiff_t kChunk = kBlock + 16;
-  char* block = nullptr;
+  // AddressSanitizer's allocator puts red zones between blocks, and stops at the write below
+  // (a use after free) whatever block it is.
+  char* block = kSanitized ? static_cast<char*>(std::malloc(kBlock)) : nullptr;
   for (int attempt = 0; attempt < 1000 && block == nullptr; ++attempt) {
     char* const before = static_cast<char*>(std::malloc(kBlock));
     char* const middle = static_cast<char*>(std::malloc(kBlock));
@@ -202,21 +218,54 @@ TEST(DamagedFiles, AReadThatDamagedTheHeapAndFinishedIsCaughtInTheChild) {
                                       "check of the heap after the read, in a child"));
 }
 
-TEST(DamagedFiles, AReadThatOnlyThrowsIsLeftToTheCaller) {
+// The parent never runs the read: a read whose damage the child's heap check cannot see (a block
+// still in use) would damage the parent's heap as well. Fuzzing found that: after an experiment
+// file read cleanly in the child and again in the fuzz target's own process, every child forked
+// from it died in free (docs/bad-input.md). What the read returned, or threw, comes back.
+TEST(DamagedFiles, TheParentGetsWhatTheChildReadAndNeverReadsItself) {
   int calls = 0;
-  EXPECT_NO_THROW(h5::survive_reading("x.h5", [&] {
+  const std::string pid = h5::read_in_child("x.h5", [&] {
     ++calls;  // in the child: the parent's count stays 0
-    throw StoreError("x.h5", "", "bad");
-  }));
+    return std::to_string(::getpid());
+  });
   EXPECT_EQ(calls, 0);
+  EXPECT_NE(pid, std::to_string(::getpid()));
+  EXPECT_FALSE(pid.empty());
+  // Larger than a pipe's buffer, with every byte value: the parent reads as the child writes.
+  std::string big(5'000'000, '\0');
+  for (std::size_t i = 0; i < big.size(); ++i) big[i] = static_cast<char>(i * 7919 % 256);
+  EXPECT_EQ(h5::read_in_child("x.h5", [&] { return big; }), big);
+  EXPECT_EQ(h5::read_in_child("x.h5", [] { return std::string(); }), "");
+}
+
+TEST(DamagedFiles, WhatTheChildsReadThrewIsThrownInTheParent) {
+  try {
+    h5::read_in_child("x.h5", [&]() -> std::string {
+      throw StoreError("runs/a.h5", "/statistics/best", "damaged: 3 rows, 4 expected");
+    });
+    FAIL() << "no error";
+  } catch (const h5::IsolatedReadError& error) {
+    FAIL() << error.what();
+  } catch (const StoreError& error) {
+    EXPECT_EQ(error.file(), "runs/a.h5");
+    EXPECT_EQ(error.object(), "/statistics/best");
+    EXPECT_EQ(error.problem(), "damaged: 3 rows, 4 expected");
+  }
+  EXPECT_THROW(h5::read_in_child("x.h5", []() -> std::string { throw std::bad_alloc(); }),
+               std::bad_alloc);
+  try {
+    h5::read_in_child("x.h5", []() -> std::string { throw std::invalid_argument("odd"); });
+    FAIL() << "no error";
+  } catch (const StoreError& error) {
+    FAIL() << error.what();
+  } catch (const std::runtime_error& error) {
+    EXPECT_STREQ(error.what(), "x.h5: odd");
+  }
   EXPECT_THAT(
-      test::store_error_of([] { h5::survive_reading("x.h5", [] { ::_exit(3); }); }),
+      test::store_error_of([] { run_in_child([] { ::_exit(3); }); }),
       HasSubstr("x.h5: damaged HDF5 file: the child process reading it died (exit status 3, "
                 "where is not known)"));
-  EXPECT_THAT(test::store_error_of([] {
-                h5::survive_reading(
-                    "x.h5", [] { ::pause(); }, 0.2);
-              }),
+  EXPECT_THAT(test::store_error_of([] { run_in_child([] { ::pause(); }, 0.2); }),
               HasSubstr("did not finish reading it in 0 s"));
 }
 
@@ -259,7 +308,7 @@ TEST(DamagedFiles, TheReadingChildHoldsNoneOfTheParentsDescriptors) {
   struct stat lock {};
   ASSERT_EQ(::fstat(fd, &lock), 0);
   // The child may reuse the number (its report pipe moves to descriptor 3), not hold the file.
-  EXPECT_NO_THROW(h5::survive_reading("x.h5", [fd, lock] {
+  EXPECT_NO_THROW(run_in_child([fd, lock] {
     struct stat held {};
     if (::fstat(fd, &held) == 0 && held.st_ino == lock.st_ino && held.st_dev == lock.st_dev)
       std::abort();  // still open in the child

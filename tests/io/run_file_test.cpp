@@ -4,6 +4,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <hdf5.h>
 
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -79,6 +80,43 @@ TEST(RunFile, GenerationsReadBackExactlyGenomesIncluded) {
   EXPECT_EQ(rows[2].stats, stats_of(2, made.populations[2], made.archives[2], 1));
   EXPECT_EQ(rows[2].first_row, 2 * kPopulation);
   test::expect_same_archive(file.archive(), made.archives[2]);
+}
+
+// A file opened for reading is read in child processes only (io/store/isolated_read.hpp): this
+// process holds no HDF5 file open, yet every read works; changing it is refused.
+TEST(RunFile, AFileOpenedForReadingIsReadInChildrenOnlyAndCannotBeChanged) {
+  const test::TempDirectory dir;
+  const MadeUpRun made(2);
+  {
+    RunFile file = RunFile::create(dir / "run.h5", header());
+    for (int g = 0; g < 2; ++g) made.append(file, g);
+  }
+  RunFile file = RunFile::open(dir / "run.h5", h5::Access::read_only);
+  EXPECT_EQ(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_FILE), 0);
+  EXPECT_EQ(file.generations_done(), 2);
+  EXPECT_EQ(file.generation(1), made.populations[1]);
+  EXPECT_EQ(file.header().spec.name(), "nm0-42");
+  EXPECT_EQ(file.statistics().size(), 2u);
+  test::expect_same_archive(file.archive(), made.archives[1]);
+  EXPECT_EQ(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_FILE), 0);
+  // Every generation in order, in blocks of one generation (7 + 7 > 10 rows) or all at once.
+  for (const std::uint64_t rows_per_read : {std::uint64_t{10}, RunFile::kRowsPerRead}) {
+    std::vector<int> visited;
+    file.for_each_generation(
+        [&](int g, const std::vector<Individual>& population) {
+          visited.push_back(g);
+          EXPECT_EQ(population, made.populations[static_cast<std::size_t>(g)]) << g;
+        },
+        rows_per_read);
+    EXPECT_EQ(visited, (std::vector<int>{0, 1}));
+  }
+  EXPECT_EQ(file.generations(0, 2), made.populations);
+  EXPECT_THAT(test::store_error_of([&] { file.generation(2); }),
+              HasSubstr("run.h5: /: has no generation 2 (2 done)"));
+  EXPECT_THAT(test::store_error_of([&] { file.truncate(1); }),
+              HasSubstr("run.h5: cannot be changed: it was opened for reading"));
+  EXPECT_THAT(test::store_error_of([&] { made.append(file, 1); }),
+              HasSubstr("run.h5: cannot be changed: it was opened for reading"));
 }
 
 TEST(RunFile, TruncatingThenAppendingEqualsNeverHavingWrittenTheRemovedGenerations) {
