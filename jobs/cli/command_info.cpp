@@ -202,7 +202,15 @@ Json info_of(const std::filesystem::path& path) {
       schemas.empty() ? std::nullopt : std::optional<std::string>(schemas.front());
   if (!schema)
     throw StoreError(path, "", "an HDF5 file, but not one of benthic's (no 'schema' attribute)");
-  if (*schema == kExperimentSchema) return experiment_json(path.parent_path());
+  if (*schema == kExperimentSchema) {
+    // An experiment is its directory: the file is only read as DIR/experiment.h5.
+    if (path.filename() != "experiment.h5")
+      throw StoreError(path, "",
+                       "an experiment file, named otherwise than experiment.h5: info reads an "
+                       "experiment from its directory; give the directory that holds it as "
+                       "experiment.h5");
+    return experiment_json(path.parent_path());
+  }
   if (*schema == kRunSchema) return run_json(path);
   if (*schema == kCheckpointSchema) return checkpoint_json(path);
   if (*schema == kTrajectorySchema) return trajectory_json(path);

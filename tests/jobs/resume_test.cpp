@@ -667,6 +667,14 @@ TEST_F(Resume, InfoSummarisesAnExperimentAndNamesWhatIsWrongWithAFile) {
   const Outcome foreign = run({"info", (here_ / "foreign.h5").string()}, log("foreign"));
   EXPECT_EQ(foreign.status, 1);
   EXPECT_THAT(foreign.output, HasSubstr("not one of benthic's"));
+  // An experiment file under another name: info reads its directory's experiment.h5, so it used
+  // to say that experiment.h5 was missing, and that resume would make it again.
+  fs::copy_file(reference_dir() / "experiment.h5", here_ / "saved.h5");
+  const Outcome renamed = run({"info", (here_ / "saved.h5").string()}, log("renamed"));
+  EXPECT_EQ(renamed.status, 1);
+  EXPECT_THAT(renamed.output, AllOf(HasSubstr("saved.h5: an experiment file, named otherwise than "
+                                              "experiment.h5"),
+                                    Not(HasSubstr("resume"))));
 }
 
 }  // namespace
